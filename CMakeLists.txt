@@ -1,0 +1,80 @@
+cmake_minimum_required(VERSION 3.16)
+project(cosim LANGUAGES CXX)
+
+# Debian's libsystemc is built for C++17 (sc_api_version_2_3_4_cxx201703L).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+find_program(CCACHE ccache)
+if(CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE})
+endif()
+# No FMA contraction: the golden models must round every operation as the RTL does.
+add_compile_options(-ffp-contract=off -Wall -Wextra -Wno-unused-label)
+
+find_package(verilator REQUIRED HINTS /usr/share/verilator)
+find_package(PkgConfig REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
+
+include_directories(${CMAKE_SOURCE_DIR})
+
+# --- hls/: golden kernel models -------------------------------------------------------
+add_library(cosim_hls STATIC hls/kernels.cpp)
+
+# --- rtl/: one Verilator build per kernel configuration --------------------------------
+foreach(kernel og pf bs)
+  add_library(vk_${kernel} STATIC)
+  verilate(vk_${kernel}
+    SOURCES rtl/${kernel}_kernel.sv
+    TOP_MODULE ${kernel}_kernel
+    PREFIX V${kernel}_kernel
+    INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl
+    TRACE_FST
+    VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall -Wno-UNUSEDSIGNAL)
+  target_compile_options(vk_${kernel} PRIVATE -O2 -w)
+  set_target_properties(vk_${kernel} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endforeach()
+
+# --- sw/: the ARM-side application (no SystemC) ---------------------------------------
+file(GLOB SW_SOURCES CONFIGURE_DEPENDS sw/*.cpp)
+add_library(cosim_sw STATIC ${SW_SOURCES})
+target_link_libraries(cosim_sw PUBLIC fmt::fmt)
+
+# --- models/: SystemC models of the bus blocks, PS and PL ------------------------------
+file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS models/*.cpp)
+add_library(cosim_models STATIC ${MODEL_SOURCES})
+target_link_libraries(cosim_models PUBLIC cosim_sw cosim_hls PkgConfig::SYSTEMC
+                      vk_og vk_pf vk_bs fmt::fmt)
+
+# --- sim/: assembly from config, reports, the cosim CLI --------------------------------
+file(GLOB SIM_SOURCES CONFIGURE_DEPENDS sim/*.cpp)
+list(FILTER SIM_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(cosim_sim STATIC ${SIM_SOURCES})
+target_link_libraries(cosim_sim PUBLIC cosim_models yaml-cpp nlohmann_json::nlohmann_json
+                      fmt::fmt Threads::Threads)
+target_compile_definitions(cosim_sim PUBLIC COSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(cosim sim/main.cpp)
+target_link_libraries(cosim PRIVATE cosim_sim)
+
+# --- tests -----------------------------------------------------------------------------
+enable_testing()
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
+add_executable(cosim_tests ${TEST_SOURCES})
+target_link_libraries(cosim_tests PRIVATE cosim_sim GTest::gtest GTest::gtest_main)
+target_compile_definitions(cosim_tests PRIVATE
+  COSIM_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+  COSIM_BINARY="$<TARGET_FILE:cosim>")
+include(GoogleTest)
+gtest_discover_tests(cosim_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# --- benchmarks (not tests: they time things) -----------------------------------------
+add_executable(bench_kernel_stepping bench/kernel_stepping.cpp)
+target_link_libraries(bench_kernel_stepping PRIVATE cosim_sim)

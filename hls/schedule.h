@@ -1,0 +1,83 @@
+// The schedule Vivado HLS gives the kernels in this folder under the paper's directives
+// (clock 10 ns, everything else default: no loop pipelined, default allocation), derived
+// from each loop body's operation chain and the operator latencies below. The derivation,
+// step by step, is in hls/SCHEDULE.md; rtl/ implements exactly this schedule and
+// tests/rtl_equivalence_test.cpp checks every kernel's cycle count against it.
+// Nothing here is fitted to a published time.
+#pragma once
+#include <algorithm>
+#include <cstdint>
+
+namespace hls {
+
+// Operator latencies in cycles for a Zynq-7000 (-1) at 100 MHz, as the HLS operator
+// library instantiates them with default allocation.
+struct OperatorLatency {
+  int fadd = 4;       // fadd / fsub
+  int fmul = 3;
+  int fdiv = 15;
+  int fcmp = 1;
+  int sitofp = 5;
+  int fptosi = 1;
+  int bram_read = 1;
+  // Not in the table, stated here as assumptions of this derivation:
+  int bram_write = 1;  // one cycle on the BRAM port
+  int stream_io = 1;   // one beat per cycle per AXI4-Stream port
+  int loop = 1;        // the exit-test state of a non-pipelined loop, once per iteration
+  int imul = 1;        // <=18-bit multiply, one DSP48E1 with its output register
+};
+
+constexpr OperatorLatency kZynq7000At100MHz{};
+
+// Per-iteration latencies of each loop of each kernel (see SCHEDULE.md).
+struct Schedule {
+  // Shared chain: cell/coordinate = fptosi((v / extent + 0.5) * grid), with the
+  // range check (u >= 0) in parallel with the fptosi.
+  int coord_chain;
+  // occupancy grid
+  int og_config, og_clear, og_point_in, og_point_out, og_row, og_cell_full, og_cell_empty;
+  // point filtering
+  int pf_config, pf_grid, pf_point_kept, pf_point_dropped, pf_point_out, pf_trailer;
+  // box slicing
+  int bs_config, bs_point, bs_row, bs_assign, bs_trailer;
+};
+
+constexpr Schedule derive(const OperatorLatency& L) {
+  Schedule s{};
+  const int io = L.stream_io;
+  s.coord_chain = L.fdiv + L.fadd + L.fmul + std::max(L.fptosi, L.fcmp);
+  // x is read in cycle 0, y in cycle 1 (z in cycle 2, hidden); the y chain starts once
+  // y is in, so an iteration waits 2 reads + one chain.
+  const int reads_then_chain = 2 * io + s.coord_chain;
+
+  s.og_config = 6 * io + L.sitofp;  // thr,width,height,gw,gh,n; then float(gw) || float(gh)
+  s.og_clear = L.bram_write + L.loop;
+  s.og_point_in = reads_then_chain + L.bram_read + std::max(L.fcmp, L.fadd) + L.bram_write + L.loop;
+  s.og_point_out = reads_then_chain + L.loop;
+  s.og_row = L.loop;
+  s.og_cell_full = L.bram_read + L.sitofp + L.fdiv + L.fadd + L.fcmp + io + L.loop;
+  s.og_cell_empty = L.bram_read + io + L.loop;
+
+  s.pf_config = 5 * io + L.sitofp;     // width,height,gw,gh,n
+  s.pf_grid = io + L.loop;             // read a cell and store it in the same state
+  s.pf_point_kept = reads_then_chain + L.bram_read + 3 * io + L.loop;
+  s.pf_point_dropped = reads_then_chain + L.bram_read + io + L.loop;  // write slot predicated off
+  s.pf_point_out = reads_then_chain + L.loop;
+  s.pf_trailer = io;
+
+  // width,height,box_w,box_h,step,n; then per dimension in parallel the longer of
+  //   m   = fptosi(box/step); rem = box - sitofp(m)*step
+  //   K   = fptosi((extent - box)/step) + 1;  half = extent*0.5
+  s.bs_config = 6 * io + std::max(L.fdiv + L.fptosi + L.sitofp + L.fmul + L.fadd,
+                                  L.fadd + L.fdiv + L.fptosi);
+  // s = v + half; id = fptosi(s/step); r = s - sitofp(id)*step; overlap from r < rem
+  s.bs_point = 2 * io + L.fadd + L.fdiv + L.fptosi + L.sitofp + L.fmul + L.fadd + L.fcmp + L.loop;
+  s.bs_row = L.imul + L.loop;          // row base = yid * boxes_per_row
+  s.bs_assign = 4 * io + L.loop;       // x, y, z, box id
+  s.bs_trailer = io;
+  return s;
+}
+
+constexpr Schedule kSchedule = derive(kZynq7000At100MHz);
+
+}  // namespace hls

@@ -1,0 +1,192 @@
+// Box slicing (Algorithms 3 and 4, Equations 1-3 of Cabanes et al. 2019), the schedule of
+// hls/kernels.cpp box_slicing(): each point gets, per dimension, the most advanced box
+// and the earlier boxes overlapping it; every (x box, y box) pair goes out as
+// x, y, z, box id, and the number of pairs follows with TLAST.
+module bs_kernel #(
+  parameter int L_FADD = 4,
+  parameter int L_FMUL = 3,
+  parameter int L_FDIV = 15,
+  parameter int L_FCMP = 1,
+  parameter int L_SITOFP = 5,
+  parameter int L_FPTOSI = 1  // the row-base multiply is S_ROW's one cycle (imul = 1)
+) (
+  input  logic        clk_i,
+  input  logic        rst_ni,
+  input  logic [31:0] s_axis_tdata_i,
+  input  logic        s_axis_tvalid_i,
+  input  logic        s_axis_tlast_i,
+  output logic        s_axis_tready_o,
+  output logic [31:0] m_axis_tdata_o,
+  output logic        m_axis_tvalid_o,
+  output logic        m_axis_tlast_o,
+  input  logic        m_axis_tready_i,
+  output logic        idle_o
+);
+`include "fp32.svh"
+
+  localparam int L_M = L_FDIV + L_FPTOSI + L_SITOFP + L_FMUL + L_FADD;
+  localparam int L_K = L_FADD + L_FDIV + L_FPTOSI;
+  localparam int L_CFG = (L_M > L_K) ? L_M : L_K;
+  localparam int L_CHAIN = L_FADD + L_FDIV + L_FPTOSI + L_SITOFP + L_FMUL + L_FADD + L_FCMP;
+  localparam logic [31:0] HALF = 32'h3f00_0000;
+
+  typedef enum logic [3:0] {
+    S_CFG, S_CALC, S_RX, S_RY, S_CHAIN, S_ROW, S_A0, S_A1, S_A2, S_A3, S_ALOOP, S_RLOOP,
+    S_PLOOP, S_TRAILER
+  } state_e;
+
+  state_e state_q;
+  logic [2:0] cfg_idx_q;
+  logic [5:0] wait_q;
+  logic [31:0] width_q, height_q, boxw_q, boxh_q, step_q, n_q;
+  logic [31:0] halfx_q, halfy_q, remx_q, remy_q;
+  logic signed [31:0] mx_q, my_q, kx_q, ky_q;
+  logic [31:0] px_q, py_q, pz_q, i_q, count_q;
+  logic z_have_q;
+  logic signed [31:0] xlo_q, xhi_q, ylo_q, yhi_q, xid_q, yid_q, row_q;
+
+  // Per-dimension constants: m = floor(box/step), rem = box - m*step,
+  // boxes = floor((extent - box)/step) + 1, half = extent/2.
+  logic signed [31:0] mx, my;
+  always_comb begin
+    mx = fp_to_int(fp_div(boxw_q, step_q));
+    my = fp_to_int(fp_div(boxh_q, step_q));
+  end
+
+  // Equations 1-3 for one coordinate: the range of boxes [lo, hi] holding it.
+  function automatic logic [63:0] box_range(input logic [31:0] v, input logic [31:0] half,
+                                            input logic [31:0] step, input logic [31:0] rem,
+                                            input logic signed [31:0] m,
+                                            input logic signed [31:0] k);
+    logic [31:0] s, r;
+    logic signed [31:0] id, overlap, lo, hi;
+    s = fp_add(v, half);
+    id = fp_to_int(fp_div(s, step));
+    r = fp_sub(s, fp_mul(fp_from_int(id), step));
+    overlap = fp_lt(r, rem) ? m : m - 1;
+    if (fp_lt(s, 32'b0) || fp_is_nan(s)) return {32'sd1, 32'sd0};
+    lo = (id - overlap > 0) ? id - overlap : 32'sd0;
+    hi = (id < k - 1) ? id : k - 1;
+    return {lo, hi};
+  endfunction
+  logic [63:0] rx, ry;
+  always_comb begin
+    rx = box_range(px_q, halfx_q, step_q, remx_q, mx_q, kx_q);
+    ry = box_range(py_q, halfy_q, step_q, remy_q, my_q, ky_q);
+  end
+
+  wire in_hs = s_axis_tvalid_i && s_axis_tready_o;
+  wire out_hs = m_axis_tvalid_o && m_axis_tready_i;
+
+  always_comb begin
+    s_axis_tready_o = (state_q == S_CFG) || (state_q == S_RX) || (state_q == S_RY) ||
+                      (state_q == S_CHAIN && !z_have_q);
+    m_axis_tvalid_o = (state_q == S_A0) || (state_q == S_A1) || (state_q == S_A2) ||
+                      (state_q == S_A3) || (state_q == S_TRAILER);
+    unique case (state_q)
+      S_A0: m_axis_tdata_o = px_q;
+      S_A1: m_axis_tdata_o = py_q;
+      S_A2: m_axis_tdata_o = pz_q;
+      S_A3: m_axis_tdata_o = row_q + xid_q;
+      default: m_axis_tdata_o = count_q;
+    endcase
+    m_axis_tlast_o = (state_q == S_TRAILER);
+    idle_o = (state_q == S_CFG) && (cfg_idx_q == 0);
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q <= S_CFG;
+      cfg_idx_q <= '0;
+      wait_q <= '0;
+      z_have_q <= 1'b0;
+      {width_q, height_q, boxw_q, boxh_q, step_q, n_q} <= '0;
+      {halfx_q, halfy_q, remx_q, remy_q, mx_q, my_q, kx_q, ky_q} <= '0;
+      {px_q, py_q, pz_q, i_q, count_q} <= '0;
+      {xlo_q, xhi_q, ylo_q, yhi_q, xid_q, yid_q, row_q} <= '0;
+    end else begin
+      wait_q <= (wait_q != 0) ? wait_q - 1 : 6'd0;
+      unique case (state_q)
+        S_CFG: if (in_hs) begin
+          unique case (cfg_idx_q)
+            3'd0: width_q <= s_axis_tdata_i;
+            3'd1: height_q <= s_axis_tdata_i;
+            3'd2: boxw_q <= s_axis_tdata_i;
+            3'd3: boxh_q <= s_axis_tdata_i;
+            3'd4: step_q <= s_axis_tdata_i;
+            default: n_q <= s_axis_tdata_i;
+          endcase
+          cfg_idx_q <= cfg_idx_q + 1;
+          if (cfg_idx_q == 3'd5) begin
+            cfg_idx_q <= '0;
+            state_q <= S_CALC;
+            wait_q <= 6'(L_CFG - 1);
+          end
+        end
+        S_CALC: if (wait_q == 0) begin
+          halfx_q <= fp_mul(width_q, HALF);
+          halfy_q <= fp_mul(height_q, HALF);
+          mx_q <= mx;
+          my_q <= my;
+          remx_q <= fp_sub(boxw_q, fp_mul(fp_from_int(mx), step_q));
+          remy_q <= fp_sub(boxh_q, fp_mul(fp_from_int(my), step_q));
+          kx_q <= fp_to_int(fp_div(fp_sub(width_q, boxw_q), step_q)) + 1;
+          ky_q <= fp_to_int(fp_div(fp_sub(height_q, boxh_q), step_q)) + 1;
+          i_q <= '0;
+          count_q <= '0;
+          state_q <= (n_q == 0) ? S_TRAILER : S_RX;
+        end
+        S_RX: if (in_hs) begin px_q <= s_axis_tdata_i; state_q <= S_RY; end
+        S_RY: if (in_hs) begin
+          py_q <= s_axis_tdata_i;
+          z_have_q <= 1'b0;
+          state_q <= S_CHAIN;
+          wait_q <= 6'(L_CHAIN - 1);
+        end
+        S_CHAIN: begin
+          if (in_hs) begin pz_q <= s_axis_tdata_i; z_have_q <= 1'b1; end
+          if (wait_q == 0 && (z_have_q || in_hs)) begin
+            {xlo_q, xhi_q} <= rx;
+            {ylo_q, yhi_q} <= ry;
+            xid_q <= rx[63:32];
+            yid_q <= ry[63:32];
+            state_q <= ($signed(rx[63:32]) > $signed(rx[31:0]) ||
+                        $signed(ry[63:32]) > $signed(ry[31:0])) ? S_PLOOP : S_ROW;
+          end
+        end
+        S_ROW: begin
+          row_q <= yid_q * kx_q;
+          xid_q <= xlo_q;
+          state_q <= S_A0;
+        end
+        S_A0: if (out_hs) state_q <= S_A1;
+        S_A1: if (out_hs) state_q <= S_A2;
+        S_A2: if (out_hs) state_q <= S_A3;
+        S_A3: if (out_hs) begin count_q <= count_q + 1; state_q <= S_ALOOP; end
+        S_ALOOP: begin
+          if (xid_q == xhi_q) state_q <= S_RLOOP;
+          else begin
+            xid_q <= xid_q + 1;
+            state_q <= S_A0;
+          end
+        end
+        S_RLOOP: begin
+          if (yid_q == yhi_q) state_q <= S_PLOOP;
+          else begin
+            yid_q <= yid_q + 1;
+            state_q <= S_ROW;
+          end
+        end
+        S_PLOOP: begin
+          i_q <= i_q + 1;
+          state_q <= (i_q == n_q - 1) ? S_TRAILER : S_RX;
+        end
+        S_TRAILER: if (out_hs) state_q <= S_CFG;
+        default: state_q <= S_CFG;
+      endcase
+    end
+  end
+
+  logic unused;
+  assign unused = s_axis_tlast_i;
+endmodule

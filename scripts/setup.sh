@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs every build and test dependency of cosim from Debian packages. Idempotent:
+# packages already present are left alone, and the package lists are fetched only when
+# something is missing.
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build ccache pkg-config python3
+  verilator            # RTL -> C++ models of the kernels
+  libsystemc-dev       # SystemC 2.3.4 with TLM (built for C++17)
+  libeigen3-dev libgtest-dev libfmt-dev libyaml-cpp-dev
+  libcli11-dev         # command line
+  nlohmann-json3-dev   # summary.json / figures.json
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

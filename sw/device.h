@@ -1,0 +1,27 @@
+// The narrow driver interface the ARM-side code reaches hardware through: Xillybus-style
+// device files (open/write/read/close, as Xillinux exposes /dev/xillybus_*). A board
+// backend implements it with POSIX calls on the real files; the simulator implements it
+// with its Xillybus model. The code above it cannot tell which.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace sw {
+
+class DeviceFiles {
+ public:
+  virtual ~DeviceFiles() = default;
+  // Returns a descriptor, or -1 if no such device.
+  virtual int open(const std::string& path) = 0;
+  // Blocking write of all n bytes (like Xillybus' allwrite loop); returns n.
+  virtual size_t write(int fd, const void* buf, size_t n) = 0;
+  // Blocking read of up to n bytes; returns fewer only at end of stream (0 at EOF).
+  virtual size_t read(int fd, void* buf, size_t n) = 0;
+  virtual void close(int fd) = 0;
+  // The code's own computation since the last device call, charged before the call:
+  // how a simulated CPU learns what the code executed between accesses.
+  virtual void account(const struct OpMix& executed) = 0;
+};
+
+}  // namespace sw

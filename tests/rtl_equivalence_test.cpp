@@ -1,0 +1,150 @@
+// C/RTL equivalence: every kernel's Verilated RTL gives the golden model's output beats,
+// bit for bit, in the golden model's cycle count (the HLS schedule), on random clouds and
+// on the edge cases of the algorithms.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "tests/kernel_harness.h"
+
+using namespace testing_support;
+
+namespace {
+
+struct Cloud {
+  std::vector<float> xyz;
+  size_t n() const { return xyz.size() / 3; }
+};
+
+Cloud random_cloud(size_t n, float extent, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> u(-extent / 2, extent / 2), z(-2.0f, 1.5f);
+  Cloud c;
+  for (size_t i = 0; i < n; ++i) {
+    c.xyz.push_back(u(rng));
+    c.xyz.push_back(u(rng));
+    c.xyz.push_back(z(rng));
+  }
+  return c;
+}
+
+void append_points(std::vector<uint32_t>& w, const Cloud& c) {
+  for (float v : c.xyz) w.push_back(fbits(v));
+}
+
+struct OgCase { float thr, width, height; uint32_t gw, gh; };
+
+std::vector<uint32_t> og_input(const OgCase& k, const Cloud& c) {
+  std::vector<uint32_t> w{fbits(k.thr), fbits(k.width), fbits(k.height), k.gw, k.gh,
+                          static_cast<uint32_t>(c.n())};
+  append_points(w, c);
+  return w;
+}
+
+void expect_same(const KernelResult& rtl, const std::vector<hls::AxisBeat>& golden,
+                 uint64_t golden_cycles, bool exact_cycles = true) {
+  ASSERT_FALSE(golden.empty());
+  ASSERT_GT(golden_cycles, 0u);
+  ASSERT_EQ(rtl.out.size(), golden.size());
+  for (size_t i = 0; i < golden.size(); ++i) {
+    ASSERT_EQ(rtl.out[i].data, golden[i].data) << "beat " << i;
+    ASSERT_EQ(rtl.out[i].last, golden[i].last) << "beat " << i;
+  }
+  if (exact_cycles) EXPECT_EQ(rtl.cycles, golden_cycles);
+  else EXPECT_GE(rtl.cycles, golden_cycles);
+}
+
+void check_og(const OgCase& k, const Cloud& c, int stall = 0) {
+  hls::axis in, out;
+  for (auto b : words(og_input(k, c))) in.write(b);
+  auto g = hls::occupancy_grid(in, out);
+  auto rtl = run_rtl("og", {words(og_input(k, c))}, stall, 7);
+  expect_same(rtl, out.drain(), g.cycles, stall == 0);
+}
+
+struct PfCase { float width, height; uint32_t gw, gh; };
+
+void check_pf(const PfCase& k, const Cloud& c, const std::vector<uint32_t>& grid, int stall = 0) {
+  std::vector<uint32_t> w{fbits(k.width), fbits(k.height), k.gw, k.gh, static_cast<uint32_t>(c.n())};
+  append_points(w, c);
+  hls::axis gin, pin, out;
+  for (auto b : words(grid)) gin.write(b);
+  for (auto b : words(w)) pin.write(b);
+  auto g = hls::point_filter(gin, pin, out);
+  auto rtl = run_rtl("pf", {words(grid), words(w)}, stall, 9);
+  expect_same(rtl, out.drain(), g.cycles, stall == 0);
+}
+
+struct BsCase { float width, height, box_w, box_h, step; };
+
+void check_bs(const BsCase& k, const Cloud& c, int stall = 0) {
+  std::vector<uint32_t> w{fbits(k.width), fbits(k.height), fbits(k.box_w), fbits(k.box_h),
+                          fbits(k.step), static_cast<uint32_t>(c.n())};
+  append_points(w, c);
+  hls::axis in, out;
+  for (auto b : words(w)) in.write(b);
+  auto g = hls::box_slicing(in, out);
+  auto rtl = run_rtl("bs", {words(w)}, stall, 11);
+  expect_same(rtl, out.drain(), g.cycles, stall == 0);
+}
+
+std::vector<uint32_t> random_grid(uint32_t cells, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<uint32_t> g(cells);
+  for (auto& v : g) v = rng() % 3 == 0;
+  return g;
+}
+
+}  // namespace
+
+TEST(RtlEquivalence, OccupancyGridRandomClouds) {
+  for (uint64_t seed = 1; seed <= 3; ++seed)
+    check_og({0.5f, 40, 40, 24, 24}, random_cloud(400, 44.0f, seed));  // some outside the map
+}
+
+TEST(RtlEquivalence, OccupancyGridEdges) {
+  Cloud c;
+  // Cell borders (x = -20 + k/3 m for a 120-cell, 40 m grid), the map's own borders,
+  // points just outside, and all points in one cell.
+  for (float x : {-20.0f, 20.0f, -20.0001f, 19.9999f, 0.0f, -19.6666667f, 1.0f / 3.0f})
+    for (float y : {-20.0f, 0.0f, 19.999f}) c.xyz.insert(c.xyz.end(), {x, y, 0.3f});
+  for (int i = 0; i < 20; ++i) c.xyz.insert(c.xyz.end(), {5.01f, 5.01f, float(i) * 0.1f});
+  c.xyz.insert(c.xyz.end(), {std::nanf(""), 1.0f, 1.0f});
+  check_og({0.5f, 40, 40, 120, 120}, c);
+}
+
+TEST(RtlEquivalence, OccupancyGridNoPointsEveryCellEmpty) {
+  check_og({0.5f, 40, 40, 8, 8}, Cloud{});
+}
+
+TEST(RtlEquivalence, OccupancyGridWithRandomStalls) {
+  check_og({0.1f, 40, 40, 16, 16}, random_cloud(200, 40.0f, 5), 30);
+}
+
+TEST(RtlEquivalence, PointFilterRandom) {
+  check_pf({40, 40, 24, 24}, random_cloud(500, 44.0f, 3), random_grid(24 * 24, 4));
+  check_pf({40, 40, 24, 24}, random_cloud(300, 40.0f, 5), random_grid(24 * 24, 6), 30);
+}
+
+TEST(RtlEquivalence, PointFilterAllDroppedAndAllKept) {
+  check_pf({40, 40, 10, 10}, random_cloud(100, 40.0f, 8), std::vector<uint32_t>(100, 0));
+  check_pf({40, 40, 10, 10}, random_cloud(100, 40.0f, 9), std::vector<uint32_t>(100, 1));
+}
+
+TEST(RtlEquivalence, BoxSlicingSimpleAndMultipleOverlap) {
+  const Cloud c = random_cloud(300, 42.0f, 10);
+  check_bs({40, 40, 1, 1, 1}, c);        // step == box width: no overlap
+  check_bs({40, 40, 1, 1, 0.75f}, c);    // simple overlap (step > box/2)
+  check_bs({40, 40, 1, 1, 0.25f}, c);    // multiple overlap
+  check_bs({40, 40, 2, 1, 0.5f}, c);     // different box width and height
+  check_bs({40, 40, 1, 1, 0.5f}, c, 30);
+}
+
+TEST(RtlEquivalence, BoxSlicingBordersFirstAndLastBox) {
+  Cloud c;
+  for (float x : {-20.0f, -19.0f, -19.5f, 19.0f, 19.5f, 20.0f, 19.999f, -20.01f, 0.0f, 0.25f})
+    for (float y : {-20.0f, 19.75f, 0.5f}) c.xyz.insert(c.xyz.end(), {x, y, 0.0f});
+  check_bs({40, 40, 1, 1, 1}, c);
+  check_bs({40, 40, 1, 1, 0.5f}, c);
+  check_bs({40, 40, 1, 1, 0.75f}, c);
+}
