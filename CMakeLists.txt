@@ -12,6 +12,7 @@ if(CCACHE)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE})
 endif()
 # No FMA contraction: the golden models must round every operation as the RTL does.
+add_compile_definitions(SC_INCLUDE_DYNAMIC_PROCESSES)
 add_compile_options(-ffp-contract=off -Wall -Wextra -Wno-unused-label)
 
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
@@ -67,7 +68,7 @@ target_link_libraries(cosim PRIVATE cosim_sim)
 # --- tests -----------------------------------------------------------------------------
 enable_testing()
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
-add_executable(cosim_tests ${TEST_SOURCES})
+add_executable(cosim_tests ${TEST_SOURCES} tests/sc_main_stub.cpp)
 target_link_libraries(cosim_tests PRIVATE cosim_sim GTest::gtest GTest::gtest_main)
 target_compile_definitions(cosim_tests PRIVATE
   COSIM_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"

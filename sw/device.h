@@ -5,7 +5,11 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <vector>
+
+#include "sw/ops.h"
 
 namespace sw {
 
@@ -21,7 +25,13 @@ class DeviceFiles {
   virtual void close(int fd) = 0;
   // The code's own computation since the last device call, charged before the call:
   // how a simulated CPU learns what the code executed between accesses.
-  virtual void account(const struct OpMix& executed) = 0;
+  virtual void account(const OpMix& executed) = 0;
+  // Runs the functions as concurrent threads and returns when all have (std::thread on a
+  // board): Xillybus programs write and read a stream pair from separate threads, since
+  // one thread writing while the FPGA's output fills the read buffers would deadlock.
+  virtual void concurrently(const std::vector<std::function<void()>>& threads) = 0;
+  // A timestamp the code takes for its own profile (clock_gettime on a board).
+  virtual void mark(const std::string& label) = 0;
 };
 
 }  // namespace sw

@@ -1,0 +1,55 @@
+# Digilent ZedBoard: Zynq-7000 XC7Z020, dual Cortex-A9 at 667 MHz, 512 MB DDR3, Xillinux.
+# Every model parameter names its source; a parameter fitted to a published figure says
+# `calibrated: FIGURE_ID` instead (at most two per platform).
+name: ZedBoard (Zynq-7000 XC7Z020)
+device:                       # PL resources available (Zynq-7000 SoC data sheet DS190)
+  part: xc7z020clg484-1
+  lut: 53200
+  lutram: 17400
+  ff: 106400
+  bram36: 140
+  dsp: 220
+pl:
+  clock_mhz: 100              # the paper's HLS clock period, 10 ns
+ps:
+  cpu:
+    name: Cortex-A9 MPCore (VFPv3)
+    cores: 2
+    clock_mhz: {value: 667, source: "ZedBoard Hardware User's Guide: PS at 667 MHz"}
+    cycles:                   # result latency per operation class
+      int_alu: {value: 1, source: "Cortex-A9 TRM (ARM DDI 0388), ALU ops single-cycle"}
+      branch: {value: 1, source: "Cortex-A9 TRM: predicted branch folded, 1 cycle"}
+      load: {value: 1, source: "Cortex-A9 TRM: L1 hit, one issue slot (use latency hidden)"}
+      store: {value: 1, source: "Cortex-A9 TRM: store buffer, one issue slot"}
+      fadd: {value: 4, source: "Cortex-A9 FPU TRM (ARM DDI 0408): VADD.F32 result latency 4"}
+      fmul: {value: 5, source: "Cortex-A9 FPU TRM: VMUL.F32 result latency 5"}
+      fdiv: {value: 15, source: "Cortex-A9 FPU TRM: VDIV.F32 15 cycles, not pipelined"}
+      fcmp: {value: 4, source: "Cortex-A9 FPU TRM: VCMP.F32 4 + VMRS flag transfer"}
+      fcvt: {value: 4, source: "Cortex-A9 FPU TRM: VCVT.S32.F32 result latency 4"}
+    stream_cycles_per_byte:
+      value: 0
+      source: >-
+        streaming reads assumed hidden by the L2 prefetcher: the native loops ask for
+        under 200 MB/s per core, far below the DDR3-1066 x32 peak of 4.2 GB/s
+    cpi_scale:
+      value: 0.5577
+      calibrated: p1.sw.og_pf_ms
+      note: >-
+        the share of summed operation latencies the A9 really spends, i.e. the overlap
+        of independent VFP/integer chains; fitted so the native segmentation matches
+        Table II's 90,230 ms; the box-slicing time is then a prediction
+  ddr:
+    type: DDR3-1066 x32
+    bandwidth_mb_s: {value: 4264, source: "ZedBoard HW User's Guide: 533 MHz DDR3, 32-bit"}
+xillybus:
+  bandwidth_mb_s:
+    value: 400
+    source: "32-bit user FIFO interface at bus_clk 100 MHz, one word a clock (xillydemo.v)"
+  call_latency_us:
+    value: 5
+    source: "assumed: a Linux system call and the Xillybus driver's bookkeeping on a 667 MHz A9"
+  copy_mb_s:
+    value: 300
+    source: "assumed: A9 memcpy into the driver's coherent DMA buffers"
+  pl_fifo_words: 512          # xillydemo.v: fifo_32x512 on each 32-bit stream
+  dma_buffer_bytes: 131072    # assumed host-side DMA buffering per stream

@@ -1,0 +1,46 @@
+#include "models/pl_domain.h"
+
+#include <cmath>
+
+namespace models {
+
+using sc_core::SC_PS;
+using sc_core::sc_time;
+
+PlDomain::PlDomain(sc_core::sc_module_name name, double clock_hz, uint64_t quantum_cycles)
+    : sc_module(name),
+      period_ps_(static_cast<uint64_t>(std::llround(1e12 / clock_hz))),
+      quantum_(quantum_cycles) {
+  SC_THREAD(run);
+}
+
+bool PlDomain::frozen() const {
+  // 64 cycles: longer than the longest wait state of any kernel, so a kernel stalled
+  // that long cannot change state until one of its FIFOs does.
+  for (const StreamKernel* k : kernels_)
+    if (!(k->stalled_cycles() > 64 || (k->idle() && k->stalled_cycles() > 0))) return false;
+  return true;
+}
+
+void PlDomain::run() {
+  const auto now_ps = [] { return static_cast<uint64_t>(sc_core::sc_time_stamp().value()); };
+  for (;;) {
+    const uint64_t t = cycle_ * period_ps_;
+    for (StreamKernel* k : kernels_) k->cycle(cycle_, t, period_ps_);
+    ++cycle_;
+    if (cycle_ % quantum_ != 0 && !frozen()) continue;
+    const uint64_t local = cycle_ * period_ps_;
+    if (local > now_ps()) wait(sc_time(double(local - now_ps()), SC_PS));
+    progress.notify(sc_core::SC_ZERO_TIME);
+    if (!frozen()) continue;
+    // Sleep until the PS side moves a beat, or the earliest future beat becomes visible.
+    uint64_t next = UINT64_MAX;
+    for (const AxisFifo* f : inputs_)
+      if (!f->empty() && f->front().visible_ps > local) next = std::min(next, f->front().visible_ps);
+    if (next == UINT64_MAX) wait(fifo_changed);
+    else wait(sc_time(double(next - now_ps()), SC_PS), fifo_changed);
+    cycle_ = std::max(cycle_, (now_ps() + period_ps_ - 1) / period_ps_);
+  }
+}
+
+}  // namespace models

@@ -1,0 +1,41 @@
+// The programmable logic's clock domain: one SystemC thread steps every kernel of the
+// domain cycle by cycle in C++ and synchronises with SystemC time once per quantum, or
+// sooner when every kernel is idle or frozen on a FIFO (then it sleeps until a FIFO
+// changes or a beat becomes visible). FIFOs between kernels of the domain need no
+// synchronisation at all; FIFOs to the PS carry visibility times (axis_fifo.h).
+#pragma once
+#include <memory>
+#include <vector>
+
+#include <systemc>
+
+#include "models/stream_kernel.h"
+
+namespace models {
+
+class PlDomain : public sc_core::sc_module {
+ public:
+  SC_HAS_PROCESS(PlDomain);
+  PlDomain(sc_core::sc_module_name name, double clock_hz, uint64_t quantum_cycles);
+
+  void add_kernel(StreamKernel* k) { kernels_.push_back(k); }
+  // FIFOs a party outside the domain writes: their future beats set a wake-up time.
+  void watch_input(AxisFifo* f) { inputs_.push_back(f); }
+  uint64_t period_ps() const { return period_ps_; }
+  uint64_t cycle() const { return cycle_; }
+
+  sc_core::sc_event fifo_changed;  // notified by the PS side on every push or pop
+  sc_core::sc_event progress;      // notified at every synchronisation
+
+ private:
+  void run();
+  bool frozen() const;
+
+  uint64_t period_ps_;
+  uint64_t quantum_;
+  uint64_t cycle_ = 0;
+  std::vector<StreamKernel*> kernels_;
+  std::vector<AxisFifo*> inputs_;
+};
+
+}  // namespace models

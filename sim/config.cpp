@@ -1,0 +1,160 @@
+#include "sim/config.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace sim {
+
+std::string closest(const std::string& word, const std::set<std::string>& candidates) {
+  std::string best;
+  size_t best_d = SIZE_MAX;
+  for (const auto& c : candidates) {
+    std::vector<size_t> row(c.size() + 1);
+    for (size_t j = 0; j <= c.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= word.size(); ++i) {
+      size_t diag = row[0];
+      row[0] = i;
+      for (size_t j = 1; j <= c.size(); ++j) {
+        const size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (word[i - 1] != c[j - 1])});
+        diag = up;
+      }
+    }
+    if (row[c.size()] < best_d) {
+      best_d = row[c.size()];
+      best = c;
+    }
+  }
+  return best;
+}
+
+Section::Section(std::shared_ptr<const std::string> file, YAML::Node node, std::string path,
+                 std::vector<Param>* params)
+    : file_(std::move(file)), node_(node), path_(std::move(path)), params_(params) {}
+
+Section Section::load(const std::string& file, std::vector<Param>* params) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(fmt::format("{}: cannot open", file));
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(fmt::format("{}:{}:{}: {}", file, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+  auto f = std::make_shared<const std::string>(file);
+  if (!root.IsMap()) throw ConfigError(fmt::format("{}:1:1: expected a mapping of keys", file));
+  return Section(f, root, "", params);
+}
+
+std::string Section::where(const YAML::Node& n) const {
+  const auto m = n.Mark();
+  if (m.line < 0) return *file_;
+  return fmt::format("{}:{}:{}", *file_, m.line + 1, m.column + 1);
+}
+
+void Section::fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
+  throw ConfigError(fmt::format("{}: {}: {}", where(at), dotted(key), what));
+}
+
+bool Section::has(const std::string& key) const {
+  asked_.insert(key);
+  return node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+YAML::Node Section::get(const std::string& key, bool required) {
+  asked_.insert(key);
+  YAML::Node n = node_[key];
+  if (!n.IsDefined() || n.IsNull()) {
+    if (required) fail(node_, key, "missing");
+    return YAML::Node();
+  }
+  return n;
+}
+
+double Section::number(const std::string& key, double lo, double hi, std::optional<double> def) {
+  YAML::Node n = get(key, !def);
+  if (!n.IsDefined() || n.IsNull()) return *def;
+  double v;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
+    fail(n, key, fmt::format("expected a number, got '{}'", n.IsScalar() ? n.Scalar() : "a mapping or list"));
+  if (v < lo || v > hi) fail(n, key, fmt::format("{} is out of range [{}, {}]", n.Scalar(), lo, hi));
+  return v;
+}
+
+int64_t Section::integer(const std::string& key, int64_t lo, int64_t hi, std::optional<int64_t> def) {
+  YAML::Node n = get(key, !def);
+  if (!n.IsDefined() || n.IsNull()) return *def;
+  int64_t v;
+  if (!n.IsScalar() || !YAML::convert<int64_t>::decode(n, v))
+    fail(n, key, fmt::format("expected an integer, got '{}'", n.IsScalar() ? n.Scalar() : "a mapping or list"));
+  if (v < lo || v > hi) fail(n, key, fmt::format("{} is out of range [{}, {}]", v, lo, hi));
+  return v;
+}
+
+bool Section::boolean(const std::string& key, std::optional<bool> def) {
+  YAML::Node n = get(key, !def);
+  if (!n.IsDefined() || n.IsNull()) return *def;
+  bool v;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v))
+    fail(n, key, fmt::format("expected true or false, got '{}'", n.IsScalar() ? n.Scalar() : "a mapping or list"));
+  return v;
+}
+
+std::string Section::text(const std::string& key, std::optional<std::string> def) {
+  YAML::Node n = get(key, !def);
+  if (!n.IsDefined() || n.IsNull()) return *def;
+  if (!n.IsScalar()) fail(n, key, "expected text");
+  return n.Scalar();
+}
+
+std::string Section::choice(const std::string& key, const std::vector<std::string>& choices,
+                            std::optional<std::string> def) {
+  const std::string v = text(key, def);
+  if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+    fail(node_[key].IsDefined() ? node_[key] : node_, key,
+         fmt::format("'{}' is not one of {} (did you mean '{}'?)", v, list,
+                     closest(v, {choices.begin(), choices.end()})));
+  }
+  return v;
+}
+
+Param Section::param(const std::string& key, double lo, double hi) {
+  YAML::Node n = get(key, true);
+  Param p;
+  p.key = dotted(key);
+  if (n.IsMap()) {
+    Section s(file_, n, dotted(key), params_);
+    p.value = s.number("value", lo, hi);
+    p.source = s.text("source", "");
+    p.calibrated = s.text("calibrated", "");
+    p.note = s.text("note", "");
+    s.finish();
+    if (p.source.empty() && p.calibrated.empty())
+      fail(n, key, "a parameter needs a 'source' or, if fitted, 'calibrated: FIGURE_ID'");
+  } else {
+    p.value = number(key, lo, hi);
+  }
+  if (params_) params_->push_back(p);
+  return p;
+}
+
+Section Section::section(const std::string& key) {
+  YAML::Node n = get(key, true);
+  if (!n.IsMap()) fail(n, key, "expected a mapping of keys");
+  return Section(file_, n, dotted(key), params_);
+}
+
+void Section::finish() const {
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    if (!asked_.count(k))
+      throw ConfigError(fmt::format("{}: {}: unknown key (did you mean '{}'?)", where(it->first),
+                                    dotted(k), closest(k, asked_)));
+  }
+}
+
+}  // namespace sim

@@ -1,0 +1,68 @@
+// The one config schema of the project: every YAML file (platform, experiment) is read
+// through Section, which knows the keys its reader asks for. An unknown key, a wrong
+// type or an out-of-range value is a ConfigError "file:line:column: key: what", with the
+// closest valid key suggested. yaml-cpp gives the positions.
+#pragma once
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace sim {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A model parameter as written in a platform file: a number, or {value, source} /
+// {value, calibrated: FIGURE_ID, note}.
+struct Param {
+  double value = 0;
+  std::string source;
+  std::string calibrated;  // id of the published figure it was fitted to, or empty
+  std::string note;
+  std::string key;         // dotted path, for the report
+};
+
+class Section {
+ public:
+  Section(std::shared_ptr<const std::string> file, YAML::Node node, std::string path,
+          std::vector<Param>* params);
+  static Section load(const std::string& file, std::vector<Param>* params);
+
+  double number(const std::string& key, double lo, double hi, std::optional<double> def = {});
+  int64_t integer(const std::string& key, int64_t lo, int64_t hi, std::optional<int64_t> def = {});
+  bool boolean(const std::string& key, std::optional<bool> def = {});
+  std::string text(const std::string& key, std::optional<std::string> def = {});
+  std::string choice(const std::string& key, const std::vector<std::string>& choices,
+                     std::optional<std::string> def = {});
+  Param param(const std::string& key, double lo, double hi);
+  Section section(const std::string& key);
+  bool has(const std::string& key) const;
+  // Errors on every key of this mapping that no reader asked for.
+  void finish() const;
+
+  const std::string& file() const { return *file_; }
+  std::string where(const YAML::Node& n) const;
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& what) const;
+
+ private:
+  YAML::Node get(const std::string& key, bool required);
+  std::string dotted(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  std::shared_ptr<const std::string> file_;
+  YAML::Node node_;
+  std::string path_;
+  std::vector<Param>* params_;
+  mutable std::set<std::string> asked_;
+};
+
+std::string closest(const std::string& word, const std::set<std::string>& candidates);
+
+}  // namespace sim

@@ -1,0 +1,411 @@
+#include "sim/experiment.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <functional>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include <fmt/format.h>
+#include <systemc>
+
+#include "hls/kernels.h"
+#include "hls/schedule.h"
+#include "models/axis_fifo.h"
+#include "models/pl_domain.h"
+#include "models/stream_kernel.h"
+#include "sw/accelerated.h"
+
+namespace sim {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+Platform load_platform(const std::string& file) {
+  Platform p;
+  p.file = file;
+  Section root = Section::load(file, &p.params);
+  p.name = root.text("name");
+  root.text("description", "");
+  {
+    Section d = root.section("device");
+    p.device["part"] = d.text("part");
+    for (const char* k : {"lut", "lutram", "ff", "bram36", "dsp"}) p.device[k] = d.integer(k, 0, 10000000);
+    d.finish();
+  }
+  {
+    Section pl = root.section("pl");
+    p.pl_clock_hz = pl.number("clock_mhz", 1, 1000) * 1e6;
+    pl.finish();
+  }
+  {
+    Section ps = root.section("ps");
+    Section cpu = ps.section("cpu");
+    p.cpu.name = cpu.text("name");
+    p.cpu.cores = static_cast<int>(cpu.integer("cores", 1, 64));
+    p.cpu.clock_hz = cpu.param("clock_mhz", 1, 10000).value * 1e6;
+    Section c = cpu.section("cycles");
+    p.cpu.int_alu = c.param("int_alu", 0, 1000).value;
+    p.cpu.branch = c.param("branch", 0, 1000).value;
+    p.cpu.load = c.param("load", 0, 1000).value;
+    p.cpu.store = c.param("store", 0, 1000).value;
+    p.cpu.fadd = c.param("fadd", 0, 1000).value;
+    p.cpu.fmul = c.param("fmul", 0, 1000).value;
+    p.cpu.fdiv = c.param("fdiv", 0, 1000).value;
+    p.cpu.fcmp = c.param("fcmp", 0, 1000).value;
+    p.cpu.fcvt = c.param("fcvt", 0, 1000).value;
+    c.finish();
+    p.cpu.stream_cycles_per_byte = cpu.param("stream_cycles_per_byte", 0, 1000).value;
+    p.cpu.cpi_scale = cpu.param("cpi_scale", 0.01, 100).value;
+    cpu.finish();
+    Section ddr = ps.section("ddr");
+    ddr.text("type");
+    ddr.param("bandwidth_mb_s", 1, 1e6);
+    ddr.finish();
+    ps.finish();
+  }
+  {
+    Section x = root.section("xillybus");
+    p.xillybus.bandwidth_bytes_per_s = x.param("bandwidth_mb_s", 0.001, 1e5).value * 1e6;
+    p.xillybus.call_latency_s = x.param("call_latency_us", 0, 1e6).value * 1e-6;
+    p.xillybus.copy_bytes_per_s = x.param("copy_mb_s", 0.001, 1e5).value * 1e6;
+    p.xillybus.pl_fifo_words = static_cast<size_t>(x.integer("pl_fifo_words", 2, 1 << 20));
+    p.xillybus.dma_buffer_bytes = static_cast<size_t>(x.integer("dma_buffer_bytes", 4, 1 << 30));
+    x.finish();
+  }
+  root.finish();
+  return p;
+}
+
+Experiment load_experiment(const std::string& file) {
+  Experiment e;
+  e.file = file;
+  Section root = Section::load(file, &e.params);
+  e.name = root.text("experiment");
+  root.text("description", "");
+  const std::string plat = root.text("platform");
+  const fs::path base = fs::path(file).parent_path();
+  const fs::path plat_path = fs::path(plat).is_absolute() ? fs::path(plat) : base / plat;
+  if (!fs::exists(plat_path))
+    root.fail(YAML::Node(), "platform", fmt::format("no platform file {}", plat_path.string()));
+  {
+    Section w = root.section("workload");
+    e.cloud = w.text("cloud", "synthetic");
+    if (e.cloud != "synthetic" && !fs::path(e.cloud).is_absolute()) e.cloud = (base / e.cloud).string();
+    e.scene.points = static_cast<uint64_t>(w.integer("points", 1, 100000000, 205300));
+    e.scene.seed = static_cast<uint64_t>(w.integer("seed", 0, INT64_MAX, 1));
+    e.scene.object_fraction = static_cast<float>(w.number("object_fraction", 0, 1, 0.18));
+    e.scene.pedestrians = static_cast<int>(w.integer("pedestrians", 0, 1000, 4));
+    e.scene.cars = static_cast<int>(w.integer("cars", 0, 1000, 4));
+    e.scene.poles = static_cast<int>(w.integer("poles", 0, 1000, 6));
+    e.scene.walls = static_cast<int>(w.integer("walls", 0, 1000, 3));
+    w.finish();
+  }
+  {
+    Section s = root.section("segmentation");
+    e.seg.threshold = static_cast<float>(s.number("threshold_m", 0, 100));
+    e.seg.width = static_cast<float>(s.number("width_m", 0.01, 10000));
+    e.seg.height = static_cast<float>(s.number("height_m", 0.01, 10000));
+    e.seg.grid_w = static_cast<int32_t>(s.integer("grid_width", 1, hls::kMaxGridSide));
+    e.seg.grid_h = static_cast<int32_t>(s.integer("grid_height", 1, hls::kMaxGridSide));
+    e.seg.box_w = static_cast<float>(s.number("box_width_m", 0.001, 10000));
+    e.seg.box_h = static_cast<float>(s.number("box_height_m", 0.001, 10000));
+    e.seg.step = static_cast<float>(s.number("step_width_m", 0.001, 10000));
+    if (e.seg.step > std::min(e.seg.box_w, e.seg.box_h))
+      s.fail(YAML::Node(), "step_width_m", "must not exceed the box width and height (0 < step <= box)");
+    e.box_slicing_input = s.choice("box_slicing_input", {"kept", "all"}, "kept");
+    s.finish();
+  }
+  {
+    Section sw = root.section("software");
+    e.tasks = static_cast<int>(sw.integer("tasks", 1, 64, 2));
+    sw.finish();
+  }
+  {
+    Section m = root.section("mapping");
+    e.map_segmentation = m.choice("segmentation", {"hw", "sw"}, "hw");
+    e.map_box_slicing = m.choice("box_slicing", {"hw", "sw"}, "hw");
+    m.finish();
+  }
+  {
+    Section k = root.section("kernels");
+    const double clock_ns = k.number("clock_period_ns", 1, 100, 10);
+    k.choice("pipeline", {"off"}, "off");  // the paper's default directives
+    k.finish();
+    e.platform = load_platform(plat_path.string());
+    if (std::abs(1e9 / clock_ns - e.platform.pl_clock_hz) > 1)
+      root.fail(YAML::Node(), "kernels.clock_period_ns",
+                fmt::format("{} ns does not match the platform's PL clock of {} MHz", clock_ns,
+                            e.platform.pl_clock_hz / 1e6));
+  }
+  {
+    Section i = root.section("integration");
+    e.integration = i.choice("kind", {"xillybus"}, "xillybus");
+    e.chunk_bytes = static_cast<size_t>(i.integer("chunk_bytes", 12, 1 << 26, 4096));
+    e.og_to_pf_depth = static_cast<size_t>(i.integer("og_to_pf_fifo_depth", 2, 1 << 20, 1024));
+    i.finish();
+  }
+  if (root.has("simulation")) {
+    Section s = root.section("simulation");
+    e.quantum_cycles = static_cast<uint64_t>(s.integer("quantum_cycles", 1, 1000000, 1000));
+    e.time_limit_s = s.number("time_limit_s", 0.001, 1e6, 100);
+    s.finish();
+  }
+  root.finish();
+  return e;
+}
+
+namespace {
+
+double ms(uint64_t ps) { return double(ps) / 1e9; }
+
+uint64_t parallel_ps(const models::CpuCost& cpu, const std::vector<sw::OpMix>& tasks) {
+  // Tasks are placed round-robin on the cores; the slowest core sets the time.
+  std::vector<uint64_t> core(size_t(cpu.params().cores), 0);
+  for (size_t t = 0; t < tasks.size(); ++t) core[t % core.size()] += cpu.picoseconds(tasks[t]);
+  return *std::max_element(core.begin(), core.end());
+}
+
+std::vector<std::array<uint32_t, 3>> sorted_bits(const sw::PointCloud& c) {
+  std::vector<std::array<uint32_t, 3>> v;
+  v.reserve(c.size());
+  for (const auto& p : c) {
+    uint32_t b[3];
+    std::memcpy(b, &p, 12);
+    v.push_back({b[0], b[1], b[2]});
+  }
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+struct HwOutcome {
+  sw::PointCloud kept;
+  std::vector<sw::HwBox> boxes;
+  bool finished = false;
+  std::string error;
+};
+
+}  // namespace
+
+RunResult run_experiment(const Experiment& e, const RunOptions& o) {
+  const auto host_start = std::chrono::steady_clock::now();
+  auto say = [&](const std::string& s) {
+    if (o.progress) fmt::print(stderr, "[cosim] {}\n", s);
+  };
+
+  say("workload");
+  sw::SceneParams scene = e.scene;
+  scene.width = e.seg.width;
+  scene.height = e.seg.height;
+  const sw::PointCloud cloud = e.cloud == "synthetic" ? sw::synthetic_scene(scene) : sw::read_cloud(e.cloud);
+
+  // Reference results (the streaming algorithms) and what the native code would execute.
+  const sw::Grid grid = sw::occupancy_grid(cloud, e.seg);
+  const std::vector<uint32_t> kept_idx = sw::filter_points(cloud, grid, e.seg);
+  sw::PointCloud kept;
+  for (uint32_t i : kept_idx) kept.push_back(cloud[i]);
+  const sw::PointCloud& bs_in = e.box_slicing_input == "all" ? cloud : kept;
+  const auto boxes = sw::slice_boxes(bs_in, e.seg);
+
+  const models::CpuCost cpu(e.platform.cpu);
+  const auto seg_ops = sw::native_segmentation_ops(cloud, e.seg, e.tasks, grid);
+  const auto bs_ops = sw::native_box_slicing_ops(bs_in, e.seg, boxes.size());
+  const uint64_t sw_seg_ps = parallel_ps(cpu, seg_ops);
+  const uint64_t sw_bs_ps = cpu.picoseconds(bs_ops);
+
+  // --- the accelerated system, co-simulated ----------------------------------------------
+  say("co-simulation");
+  const double clk = e.platform.pl_clock_hz;
+  models::PlDomain pl("pl", clk, e.quantum_cycles);
+  auto og = models::make_kernel("og"), pf = models::make_kernel("pf"), bs = models::make_kernel("bs");
+  models::SimulatedXillybus bus(e.platform.xillybus, cpu, pl);
+  const size_t cap = bus.capacity_words();
+  models::AxisFifo og_in("og_in", cap), pf_in("pf_in", cap), pf_out("pf_out", cap),
+      bs_in_f("bs_in", cap), bs_out("bs_out", cap), og_to_pf("og_to_pf", e.og_to_pf_depth);
+  og->bind_input(0, &og_in);
+  og->bind_output(&og_to_pf);
+  pf->bind_input(0, &og_to_pf);
+  pf->bind_input(1, &pf_in);
+  pf->bind_output(&pf_out);
+  bs->bind_input(0, &bs_in_f);
+  bs->bind_output(&bs_out);
+  for (auto* k : {og.get(), pf.get(), bs.get()}) pl.add_kernel(k);
+  for (auto* f : {&og_in, &pf_in, &bs_in_f}) pl.watch_input(f);
+  const sw::XillybusDevices files;
+  bus.add_downstream(files.og_in, &og_in);
+  bus.add_downstream(files.pf_in, &pf_in);
+  bus.add_upstream(files.pf_out, &pf_out);
+  bus.add_downstream(files.bs_in, &bs_in_f);
+  bus.add_upstream(files.bs_out, &bs_out);
+  if (!o.trace_path.empty()) {
+    fs::path t(o.trace_path);
+    for (auto* k : {og.get(), pf.get(), bs.get()})
+      k->trace_to((t.parent_path() / (t.stem().string() + "." + k->name() + t.extension().string())).string(),
+                  2000000);
+  }
+
+  HwOutcome hw;
+  uint64_t sw_stage_ps[2] = {0, 0};
+  struct Cpu : sc_core::sc_module {
+    SC_HAS_PROCESS(Cpu);
+    std::function<void()> body;
+    Cpu(sc_core::sc_module_name n, std::function<void()> b) : sc_module(n), body(std::move(b)) {
+      SC_THREAD(run);
+    }
+    void run() {
+      body();
+      sc_core::sc_stop();
+    }
+  };
+  Cpu cpu_thread("cpu0", [&] {
+    try {
+      sw::PointCloud hw_kept = kept;
+      if (e.map_segmentation == "hw") {
+        hw_kept = sw::segment_on_fpga(bus, cloud, e.seg, e.chunk_bytes, files);
+      } else {
+        bus.mark("og.start");
+        sc_core::wait(sc_core::sc_time(double(sw_seg_ps), sc_core::SC_PS));
+        sw_stage_ps[0] = sw_seg_ps;
+        bus.mark("pf.done");
+      }
+      hw.kept = hw_kept;
+      const sw::PointCloud& next = e.box_slicing_input == "all" ? cloud : hw_kept;
+      if (e.map_box_slicing == "hw") {
+        hw.boxes = sw::slice_on_fpga(bus, next, e.seg, e.chunk_bytes, files);
+      } else {
+        bus.mark("bs.start");
+        sc_core::wait(sc_core::sc_time(double(sw_bs_ps), sc_core::SC_PS));
+        sw_stage_ps[1] = sw_bs_ps;
+        bus.mark("bs.done");
+      }
+      hw.finished = true;
+    } catch (const std::exception& ex) {
+      hw.error = ex.what();
+      hw.finished = true;
+    }
+  });
+  sc_core::sc_start(sc_core::sc_time(e.time_limit_s, sc_core::SC_SEC));
+  const uint64_t end_ps = static_cast<uint64_t>(sc_core::sc_time_stamp().value());
+
+  auto kernel_state = [&] {
+    return fmt::format("{}; {}; {}", og->describe_state(), pf->describe_state(), bs->describe_state());
+  };
+  if (!hw.finished) {
+    const bool timed_out = end_ps >= static_cast<uint64_t>(e.time_limit_s * 1e12);
+    throw SimulationFault(fmt::format(
+        "simulation fault at t={:.6f} s: {}: the CPU is blocked on {}; {}", double(end_ps) / 1e12,
+        timed_out ? "no completion within the time limit" : "deadlock (no process can proceed)",
+        bus.waiting_on().empty() ? "nothing" : bus.waiting_on(), kernel_state()));
+  }
+  if (!hw.error.empty()) throw SimulationFault("simulation fault: " + hw.error);
+
+  // The accelerated outputs must be the software's, bit for bit.
+  const bool kept_match = sorted_bits(hw.kept) == sorted_bits(kept);
+  bool boxes_match = true;
+  if (e.map_box_slicing == "hw") {
+    std::vector<std::array<uint32_t, 4>> a, b;
+    for (const auto& x : hw.boxes) {
+      uint32_t v[3];
+      std::memcpy(v, &x.point, 12);
+      a.push_back({v[0], v[1], v[2], x.box});
+    }
+    for (const auto& x : boxes) {
+      uint32_t v[3];
+      std::memcpy(v, &bs_in[x.point], 12);
+      b.push_back({v[0], v[1], v[2], x.box});
+    }
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    boxes_match = a == b;
+  }
+  if (!kept_match || !boxes_match)
+    throw SimulationFault(fmt::format("simulation fault: accelerated output differs from software ({})",
+                                      !kept_match ? "kept points" : "box assignments"));
+
+  std::map<std::string, uint64_t> mark;
+  for (const auto& [k, v] : bus.marks()) mark[k] = v;
+  const uint64_t period = pl.period_ps();
+  auto run_of = [&](const models::StreamKernel& k) -> models::KernelRunRecord {
+    return k.runs().empty() ? models::KernelRunRecord{} : k.runs().front();
+  };
+  const auto og_run = run_of(*og), pf_run = run_of(*pf), bs_run = run_of(*bs);
+  // Table II's per-IP times: occupancy grid until its last cell is out; point filtering
+  // from there until the program has read the kept points; box slicing from its first
+  // write to its last read.
+  uint64_t hw_og = 0, hw_pf = 0;
+  if (e.map_segmentation == "hw") {
+    const uint64_t og_end = (og_run.start_cycle + og_run.cycles) * period;
+    hw_og = og_end - mark["og.start"];
+    hw_pf = mark["pf.done"] - og_end;
+  } else {
+    hw_og = sw_stage_ps[0];
+  }
+  const uint64_t hw_bs = mark["bs.done"] - mark["bs.start"];
+
+  const uint64_t sw_total = sw_seg_ps + sw_bs_ps, hw_total = hw_og + hw_pf + hw_bs;
+  json s;
+  s["experiment"] = e.name;
+  s["platform"] = e.platform.name;
+  s["workload"] = {{"cloud", e.cloud == "synthetic" ? "synthetic" : fs::path(e.cloud).filename().string()},
+                   {"points", cloud.size()},
+                   {"kept_points", kept.size()},
+                   {"active_cells", std::count(grid.active.begin(), grid.active.end(), 1)},
+                   {"box_slicing_input", e.box_slicing_input},
+                   {"box_slicing_points", bs_in.size()},
+                   {"box_assignments", boxes.size()}};
+  s["figures"] = {
+      {"sw.og_pf_ms", ms(sw_seg_ps)}, {"sw.bs_ms", ms(sw_bs_ps)}, {"sw.total_ms", ms(sw_total)},
+      {"hw.og_ms", ms(hw_og)}, {"hw.pf_ms", ms(hw_pf)}, {"hw.bs_ms", ms(hw_bs)},
+      {"hw.total_ms", ms(hw_total)},
+      {"speedup.total", double(sw_total) / double(hw_total)},
+      {"speedup.og_pf", double(sw_seg_ps) / double(hw_og + hw_pf)}};
+  json kernels = json::object();
+  const hls::Schedule& S = hls::kSchedule;
+  for (const auto* k : {og.get(), pf.get(), bs.get()}) {
+    const auto r = run_of(*k);
+    kernels[k->name()] = {{"cycles", r.cycles}, {"start_cycle", r.start_cycle},
+                          {"busy_ms", ms(r.cycles * period)}};
+  }
+  kernels["schedule"] = {{"coord_chain", S.coord_chain}, {"og_point_in", S.og_point_in},
+                         {"og_cell_full", S.og_cell_full}, {"pf_point_kept", S.pf_point_kept},
+                         {"pf_point_dropped", S.pf_point_dropped}, {"bs_point", S.bs_point},
+                         {"bs_assign", S.bs_assign}};
+  s["kernels"] = kernels;
+  const double bus_bw = e.platform.xillybus.bandwidth_bytes_per_s;
+  auto stage = [&](uint64_t total, uint64_t compute_cycles, double bytes, uint64_t software) {
+    const uint64_t compute = compute_cycles * period;
+    return json{{"total_ms", ms(total)},
+                {"compute_ms", ms(std::min(compute, total))},
+                {"transfer_ms", bytes / bus_bw * 1e3},
+                {"software_ms", ms(software)}};
+  };
+  const double pts_bytes = double(cloud.size()) * 12;
+  s["stages"] = {
+      {"og", stage(hw_og, og_run.cycles, pts_bytes + 24, 0)},
+      {"pf", stage(hw_pf, pf_run.cycles, pts_bytes + 20 + double(kept.size()) * 12 + 4, 0)},
+      {"bs", stage(hw_bs, bs_run.cycles, double(bs_in.size()) * 12 + 24 + double(boxes.size()) * 16 + 4, 0)}};
+  s["bus"] = {{"bytes_to_pl", bus.bytes_down()}, {"bytes_to_ps", bus.bytes_up()},
+              {"cpu_busy_ms", ms(bus.cpu_busy_ps())}, {"call_and_copy_ms", ms(bus.call_ps())},
+              {"og_to_pf_fifo_high_water", og_to_pf.high_water()}};
+  s["checks"] = {{"kept_points_match_software", kept_match}, {"boxes_match_software", boxes_match}};
+  s["simulated_s"] = double(end_ps) / 1e12;
+  json calibrated = json::array();
+  for (const auto& p : e.platform.params)
+    if (!p.calibrated.empty())
+      calibrated.push_back({{"parameter", p.key}, {"value", p.value}, {"figure", p.calibrated}, {"note", p.note}});
+  s["calibrated_parameters"] = calibrated;
+
+  const double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - host_start).count();
+  const uint64_t cycles = pl.cycle();
+  RunResult r;
+  r.summary = s;
+  r.host = {{"host_seconds", host_s},
+            {"pl_cycles_simulated", cycles},
+            {"pl_cycles_per_host_second", double(cycles) / host_s}};
+  say(fmt::format("done in {:.2f} s of host time", host_s));
+  return r;
+}
+
+}  // namespace sim

@@ -1,0 +1,64 @@
+// One experiment of the ZedBoard segmentation system: its config (platform, workload,
+// kernels, mapping, integration), the all-software baseline charged by the A9 cost
+// model, and the co-simulation of the accelerated system.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "models/cpu_cost.h"
+#include "models/xillybus.h"
+#include "sim/config.h"
+#include "sw/pointcloud.h"
+#include "sw/segmentation.h"
+
+namespace sim {
+
+class SimulationFault : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Platform {
+  std::string name, file;
+  double pl_clock_hz = 100e6;
+  models::CpuParams cpu;
+  models::XillybusParams xillybus;
+  nlohmann::json device;  // PL resources available
+  std::vector<Param> params;
+};
+
+struct Experiment {
+  std::string name, file;
+  Platform platform;
+  std::string cloud = "synthetic";  // or a file path
+  sw::SceneParams scene;
+  sw::SegParams seg;
+  int tasks = 2;
+  std::string box_slicing_input = "kept";  // "kept" (after filtering) or "all"
+  std::string map_segmentation = "hw", map_box_slicing = "hw";
+  std::string integration = "xillybus";
+  size_t chunk_bytes = 4096;
+  size_t og_to_pf_depth = 1024;
+  uint64_t quantum_cycles = 1000;
+  double time_limit_s = 100;
+  std::vector<Param> params;  // experiment-level calibrations, if any
+};
+
+Platform load_platform(const std::string& file);
+Experiment load_experiment(const std::string& file);
+
+struct RunOptions {
+  std::string trace_path;       // empty: no waves
+  bool progress = false;        // progress lines on stderr
+};
+
+struct RunResult {
+  nlohmann::json summary;  // deterministic
+  nlohmann::json host;     // this machine's speed
+};
+
+RunResult run_experiment(const Experiment& e, const RunOptions& o);
+
+}  // namespace sim

@@ -1,0 +1,58 @@
+// cosim: co-simulation of FPGA-accelerated perception systems.
+//   cosim run CONFIG --out DIR [--trace FILE.fst]
+//   cosim reproduce --out DIR [--paper cabanes2019]
+// Exit status: 0 success, 2 bad input, 3 simulation fault, 1 anything else.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "sim/experiment.h"
+#include "sim/report.h"
+#include "sw/accelerated.h"
+
+// SystemC's library owns main() and calls sc_main().
+int sc_main(int argc, char** argv) {
+  CLI::App app{"cosim: cycle-approximate HW/SW co-simulation of FPGA accelerators (Verilated RTL "
+               "kernels in SystemC models of the Zynq PS, Xillybus and AXI4-Stream)"};
+  app.require_subcommand(1);
+  std::string config, out, trace, paper = "cabanes2019";
+  auto* run = app.add_subcommand("run", "run one experiment config");
+  run->add_option("config", config, "experiment YAML (configs/experiments/)")->required();
+  run->add_option("--out", out, "output directory (summary.json, report.md, host.json)")->required();
+  run->add_option("--trace", trace, "write the kernels' waves (FST, first 2M cycles) to FILE.KERNEL.fst");
+  auto* rep = app.add_subcommand("reproduce", "reproduce a paper's published figures");
+  rep->add_option("--out", out, "output directory (figures.json, REPRODUCTION.md)")->required();
+  rep->add_option("--paper", paper, "cabanes2019");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    fmt::print(stderr, "cosim: {}\n", e.what());
+    return 2;
+  }
+  sim::RunOptions opts;
+  opts.trace_path = trace;
+  opts.progress = ::isatty(2);
+  try {
+    if (*run) {
+      const sim::Experiment e = sim::load_experiment(config);
+      sim::write_run(out, e, sim::run_experiment(e, opts));
+    } else {
+      sim::reproduce(paper, out, opts);
+    }
+    return 0;
+  } catch (const sim::ConfigError& e) {
+    fmt::print(stderr, "cosim: {}\n", e.what());
+    return 2;
+  } catch (const sw::InputError& e) {
+    fmt::print(stderr, "cosim: {}\n", e.what());
+    return 2;
+  } catch (const sim::SimulationFault& e) {
+    fmt::print(stderr, "cosim: {}\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "cosim: error: {}\n", e.what());
+    return 1;
+  }
+}

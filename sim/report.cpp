@@ -1,0 +1,157 @@
+#include "sim/report.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <fstream>
+
+#include <fmt/format.h>
+
+namespace sim {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// A sibling temporary directory, renamed onto `dir` by commit().
+class StagedDir {
+ public:
+  explicit StagedDir(const std::string& dir) : final_(dir) {
+    tmp_ = fs::path(dir).string() + ".tmp-" + std::to_string(::getpid());
+    fs::remove_all(tmp_);
+    fs::create_directories(tmp_);
+  }
+  ~StagedDir() {
+    std::error_code ec;
+    if (!done_) fs::remove_all(tmp_, ec);
+  }
+  fs::path path() const { return tmp_; }
+  void commit() {
+    const fs::path old = final_.string() + ".old-" + std::to_string(::getpid());
+    if (fs::exists(final_)) fs::rename(final_, old);
+    fs::rename(tmp_, final_);
+    fs::remove_all(old);
+    done_ = true;
+  }
+
+ private:
+  fs::path final_, tmp_;
+  bool done_ = false;
+};
+
+void write_text(const fs::path& p, const std::string& s) {
+  std::ofstream f(p);
+  f << s;
+  if (!f) throw std::runtime_error("cannot write " + p.string());
+}
+
+std::string run_report(const Experiment& e, const json& s) {
+  const json& f = s["figures"];
+  std::string r = fmt::format("# {} on {}\n\n", e.name, e.platform.name);
+  r += fmt::format("Config: `{}`. Workload: {} cloud, {} points, {} kept by segmentation, box slicing "
+                   "over {} points ({} point-box assignments).\n\n",
+                   fs::path(e.file).filename().string(), s["workload"]["cloud"].get<std::string>(),
+                   s["workload"]["points"].get<uint64_t>(), s["workload"]["kept_points"].get<uint64_t>(),
+                   s["workload"]["box_slicing_points"].get<uint64_t>(),
+                   s["workload"]["box_assignments"].get<uint64_t>());
+  r += "| figure | simulated |\n|---|---:|\n";
+  for (auto it = f.begin(); it != f.end(); ++it) r += fmt::format("| {} | {:.3f} |\n", it.key(), it.value().get<double>());
+  r += "\n## Accelerated stages\n\n| stage | total ms | kernel busy ms | bus-limited transfer ms |\n|---|---:|---:|---:|\n";
+  for (const char* st : {"og", "pf", "bs"}) {
+    const json& x = s["stages"][st];
+    r += fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} |\n", st, x["total_ms"].get<double>(),
+                     x["compute_ms"].get<double>(), x["transfer_ms"].get<double>());
+  }
+  r += "\n## Kernel cycles (Verilated RTL)\n\n| kernel | cycles |\n|---|---:|\n";
+  for (const char* k : {"og", "pf", "bs"}) r += fmt::format("| {} | {} |\n", k, s["kernels"][k]["cycles"].get<uint64_t>());
+  r += fmt::format("\nOutputs equal the software's: kept points {}, boxes {}.\n",
+                   s["checks"]["kept_points_match_software"].get<bool>() ? "yes" : "NO",
+                   s["checks"]["boxes_match_software"].get<bool>() ? "yes" : "NO");
+  r += "\n## Calibrated parameters\n\n";
+  if (s["calibrated_parameters"].empty()) r += "None.\n";
+  for (const auto& c : s["calibrated_parameters"])
+    r += fmt::format("- `{}` = {} fitted to `{}`. {}\n", c["parameter"].get<std::string>(),
+                     c["value"].get<double>(), c["figure"].get<std::string>(), c["note"].get<std::string>());
+  return r;
+}
+
+}  // namespace
+
+void write_run(const std::string& dir, const Experiment& e, const RunResult& r) {
+  StagedDir d(dir);
+  write_text(d.path() / "summary.json", r.summary.dump(2) + "\n");
+  write_text(d.path() / "host.json", r.host.dump(2) + "\n");
+  write_text(d.path() / "report.md", run_report(e, r.summary));
+  d.commit();
+}
+
+std::vector<Published> load_published(const std::string& file) {
+  Section root = Section::load(file, nullptr);
+  root.text("paper");
+  root.text("document");
+  std::vector<Published> out;
+  YAML::Node figs = YAML::LoadFile(file)["figures"];
+  Section fs_ = root.section("figures");
+  for (auto it = figs.begin(); it != figs.end(); ++it) {
+    const std::string id = it->first.Scalar();
+    Section f = fs_.section(id);
+    out.push_back({id, f.text("unit"), f.text("source"), f.number("value", -1e300, 1e300)});
+    f.finish();
+  }
+  fs_.finish();
+  root.finish();
+  return out;
+}
+
+void reproduce(const std::string& paper, const std::string& dir, const RunOptions& o) {
+  if (paper != "cabanes2019")
+    throw ConfigError(fmt::format("--paper {}: no such paper (did you mean 'cabanes2019'?)", paper));
+  const fs::path src = COSIM_SOURCE_DIR;
+  const auto published = load_published((src / "configs/published/cabanes2019.yaml").string());
+  const Experiment e = load_experiment((src / "configs/experiments/cabanes2019.yaml").string());
+  const RunResult r = run_experiment(e, o);
+
+  std::set<std::string> calibrated;
+  for (const auto& p : e.platform.params)
+    if (!p.calibrated.empty()) calibrated.insert(p.calibrated);
+  const json& f = r.summary["figures"];
+  json figures = json::array();
+  std::string md = "# Reproduction of Cabanes et al. (2019), Table II\n\n";
+  md += fmt::format("Every simulated value below comes from the models: the A9 cost model for the "
+                    "software, the Verilated kernels inside the SystemC ZedBoard for the hardware. "
+                    "Config: `configs/experiments/{}`; platform: `configs/platforms/{}`.\n\n",
+                    fs::path(e.file).filename().string(), fs::path(e.platform.file).filename().string());
+  md += "| figure | published | simulated | unit | error | basis | source |\n|---|---:|---:|---|---:|---|---|\n";
+  for (const auto& p : published) {
+    const std::string key = p.id.substr(3);  // "p1."
+    if (!f.contains(key)) continue;
+    const double sim = f[key].get<double>();
+    const double err = (sim / p.value - 1) * 100;
+    const std::string basis = calibrated.count(p.id) ? "calibrated" : "predicted";
+    figures.push_back({{"id", p.id}, {"published", p.value}, {"simulated", sim}, {"unit", p.unit},
+                       {"error_pct", std::round(err * 100) / 100}, {"basis", basis}});
+    md += fmt::format("| {} | {} | {:.1f} | {} | {:+.1f} % | {} | {} |\n", p.id, p.value, sim, p.unit,
+                      err, basis, p.source);
+  }
+  md += "\nCalibrated parameters (fitted to the figure named, and only to it):\n\n";
+  for (const auto& p : e.platform.params)
+    if (!p.calibrated.empty())
+      md += fmt::format("- `{}` = {} fitted to `{}`: {}\n", p.key, p.value, p.calibrated, p.note);
+  md += "\nSee `cabanes2019/report.md` for the run itself (stages, kernel cycles, bus traffic).\n";
+
+  StagedDir d(dir);
+  write_text(d.path() / "figures.json", figures.dump(2) + "\n");
+  write_text(d.path() / "REPRODUCTION.md", md);
+  {
+    const fs::path run = d.path() / "cabanes2019";
+    fs::create_directories(run);
+    write_text(run / "summary.json", r.summary.dump(2) + "\n");
+    write_text(run / "host.json", r.host.dump(2) + "\n");
+    write_text(run / "report.md", run_report(e, r.summary));
+  }
+  d.commit();
+}
+
+}  // namespace sim

@@ -1,0 +1,25 @@
+// What a run and a reproduction write: summary.json, report.md, host.json; figures.json
+// and REPRODUCTION.md. Every output directory is written under a temporary name and
+// renamed at the end, so a failed run leaves nothing half-written.
+#pragma once
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/experiment.h"
+
+namespace sim {
+
+void write_run(const std::string& dir, const Experiment& e, const RunResult& r);
+
+// Published figures the project compares against (configs/published/PAPER.yaml).
+struct Published {
+  std::string id, unit, source;
+  double value;
+};
+std::vector<Published> load_published(const std::string& file);
+
+// Runs the paper's experiments and writes figures.json + REPRODUCTION.md (+ each run).
+void reproduce(const std::string& paper, const std::string& dir, const RunOptions& o);
+
+}  // namespace sim

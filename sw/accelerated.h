@@ -1,0 +1,39 @@
+// The segmentation and box slicing offloaded to the three IPs, through Xillybus device
+// files, the way the ARM-side program of the paper drives them. Points cross the bus
+// twice for segmentation: once into the occupancy grid IP, once into point filtering.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sw/device.h"
+#include "sw/segmentation.h"
+
+namespace sw {
+
+struct XillybusDevices {  // device files of the three IPs' streams
+  std::string og_in = "/dev/xillybus_og_w32";
+  std::string pf_in = "/dev/xillybus_pf_w32";
+  std::string pf_out = "/dev/xillybus_pf_r32";
+  std::string bs_in = "/dev/xillybus_bs_w32";
+  std::string bs_out = "/dev/xillybus_bs_r32";
+};
+
+struct HwBox {
+  Point point;
+  uint32_t box;
+};
+
+class DeviceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// chunk_bytes: the buffer the program packs and hands to each write()/read().
+// Marks "og.start", "og.done"(grid complete), "pf.done", "bs.start", "bs.done".
+PointCloud segment_on_fpga(DeviceFiles& dev, const PointCloud& cloud, const SegParams& p,
+                           size_t chunk_bytes, const XillybusDevices& files = {});
+std::vector<HwBox> slice_on_fpga(DeviceFiles& dev, const PointCloud& cloud, const SegParams& p,
+                                 size_t chunk_bytes, const XillybusDevices& files = {});
+
+}  // namespace sw
