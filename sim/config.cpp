@@ -7,23 +7,28 @@
 
 namespace sim {
 
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
 std::string closest(const std::string& word, const std::set<std::string>& candidates) {
   std::string best;
   size_t best_d = SIZE_MAX;
   for (const auto& c : candidates) {
-    std::vector<size_t> row(c.size() + 1);
-    for (size_t j = 0; j <= c.size(); ++j) row[j] = j;
-    for (size_t i = 1; i <= word.size(); ++i) {
-      size_t diag = row[0];
-      row[0] = i;
-      for (size_t j = 1; j <= c.size(); ++j) {
-        const size_t up = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (word[i - 1] != c[j - 1])});
-        diag = up;
-      }
-    }
-    if (row[c.size()] < best_d) {
-      best_d = row[c.size()];
+    const size_t d = edit_distance(word, c);
+    if (d < best_d) {
+      best_d = d;
       best = c;
     }
   }
@@ -67,7 +72,17 @@ YAML::Node Section::get(const std::string& key, bool required) {
   asked_.insert(key);
   YAML::Node n = node_[key];
   if (!n.IsDefined() || n.IsNull()) {
-    if (required) fail(node_, key, "missing");
+    if (required) {
+      // A misspelt key is likelier than a forgotten one: name it, at its position.
+      for (auto it = node_.begin(); it != node_.end(); ++it) {
+        const std::string k = it->first.Scalar();
+        if (k != key && closest(k, {key}) == key && !node_[key].IsDefined() &&
+            k.size() + 2 >= key.size() && key.size() + 2 >= k.size() && edit_distance(k, key) <= 2)
+          throw ConfigError(fmt::format("{}: {}: unknown key (did you mean '{}'?)", where(it->first),
+                                        dotted(k), key));
+      }
+      fail(node_, key, "missing");
+    }
     return YAML::Node();
   }
   return n;

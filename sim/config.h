@@ -64,5 +64,6 @@ class Section {
 };
 
 std::string closest(const std::string& word, const std::set<std::string>& candidates);
+size_t edit_distance(const std::string& a, const std::string& b);
 
 }  // namespace sim
