@@ -76,8 +76,7 @@ YAML::Node Section::get(const std::string& key, bool required) {
       // A misspelt key is likelier than a forgotten one: name it, at its position.
       for (auto it = node_.begin(); it != node_.end(); ++it) {
         const std::string k = it->first.Scalar();
-        if (k != key && closest(k, {key}) == key && !node_[key].IsDefined() &&
-            k.size() + 2 >= key.size() && key.size() + 2 >= k.size() && edit_distance(k, key) <= 2)
+        if (k != key && edit_distance(k, key) <= 2)
           throw ConfigError(fmt::format("{}: {}: unknown key (did you mean '{}'?)", where(it->first),
                                         dotted(k), key));
       }

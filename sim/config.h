@@ -13,11 +13,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "sw/pointcloud.h"
+
 namespace sim {
 
-class ConfigError : public std::runtime_error {
+// Bad input, like a malformed point cloud: the CLI answers both with exit status 2.
+class ConfigError : public sw::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using sw::InputError::InputError;
 };
 
 // A model parameter as written in a platform file: a number, or {value, source} /

@@ -262,24 +262,19 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
   Cpu cpu_thread("cpu0", [&] {
     try {
       sw::PointCloud hw_kept = kept;
-      if (e.map_segmentation == "hw") {
-        hw_kept = sw::segment_on_fpga(bus, cloud, e.seg, e.chunk_bytes, files);
-      } else {
-        bus.mark("og.start");
-        sc_core::wait(sc_core::sc_time(double(sw_seg_ps), sc_core::SC_PS));
-        sw_stage_ps[0] = sw_seg_ps;
-        bus.mark("pf.done");
-      }
+      // A stage mapped to software runs the native code on the A9, charged by its model.
+      auto in_software = [&](const char* start, const char* done, uint64_t ps, uint64_t& stage) {
+        bus.mark(start);
+        sc_core::wait(sc_core::sc_time(double(ps), sc_core::SC_PS));
+        stage = ps;
+        bus.mark(done);
+      };
+      if (e.map_segmentation == "hw") hw_kept = sw::segment_on_fpga(bus, cloud, e.seg, e.chunk_bytes, files);
+      else in_software("og.start", "pf.done", sw_seg_ps, sw_stage_ps[0]);
       hw.kept = hw_kept;
       const sw::PointCloud& next = e.box_slicing_input == "all" ? cloud : hw_kept;
-      if (e.map_box_slicing == "hw") {
-        hw.boxes = sw::slice_on_fpga(bus, next, e.seg, e.chunk_bytes, files);
-      } else {
-        bus.mark("bs.start");
-        sc_core::wait(sc_core::sc_time(double(sw_bs_ps), sc_core::SC_PS));
-        sw_stage_ps[1] = sw_bs_ps;
-        bus.mark("bs.done");
-      }
+      if (e.map_box_slicing == "hw") hw.boxes = sw::slice_on_fpga(bus, next, e.seg, e.chunk_bytes, files);
+      else in_software("bs.start", "bs.done", sw_bs_ps, sw_stage_ps[1]);
       hw.finished = true;
     } catch (const std::exception& ex) {
       hw.error = ex.what();

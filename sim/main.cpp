@@ -2,7 +2,10 @@
 //   cosim run CONFIG --out DIR [--trace FILE.fst]
 //   cosim reproduce --out DIR [--paper cabanes2019]
 // Exit status: 0 success, 2 bad input, 3 simulation fault, 1 anything else.
+#include <stdlib.h>
 #include <unistd.h>
+
+#include <systemc>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -13,6 +16,10 @@
 
 // SystemC's library owns main() and calls sc_main().
 int sc_main(int argc, char** argv) {
+  // stderr carries cosim's own diagnostics only: no SystemC banner, no note that the
+  // simulation was stopped (the CPU thread always ends it with sc_stop).
+  ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+  sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   CLI::App app{"cosim: cycle-approximate HW/SW co-simulation of FPGA accelerators (Verilated RTL "
                "kernels in SystemC models of the Zynq PS, Xillybus and AXI4-Stream)"};
   app.require_subcommand(1);
@@ -42,10 +49,7 @@ int sc_main(int argc, char** argv) {
       sim::reproduce(paper, out, opts);
     }
     return 0;
-  } catch (const sim::ConfigError& e) {
-    fmt::print(stderr, "cosim: {}\n", e.what());
-    return 2;
-  } catch (const sw::InputError& e) {
+  } catch (const sw::InputError& e) {  // bad config or data
     fmt::print(stderr, "cosim: {}\n", e.what());
     return 2;
   } catch (const sim::SimulationFault& e) {
