@@ -14,11 +14,9 @@
 #include "sim/report.h"
 #include "sw/accelerated.h"
 
-// SystemC's library owns main() and calls sc_main().
 int sc_main(int argc, char** argv) {
   // stderr carries cosim's own diagnostics only: no SystemC banner, no note that the
   // simulation was stopped (the CPU thread always ends it with sc_stop).
-  ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   CLI::App app{"cosim: cycle-approximate HW/SW co-simulation of FPGA accelerators (Verilated RTL "
                "kernels in SystemC models of the Zynq PS, Xillybus and AXI4-Stream)"};
@@ -59,4 +57,11 @@ int sc_main(int argc, char** argv) {
     fmt::print(stderr, "cosim: error: {}\n", e.what());
     return 1;
   }
+}
+
+// Ours rather than libsystemc's main(): SystemC prints its banner before sc_main runs,
+// unless told otherwise first.
+int main(int argc, char** argv) {
+  ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+  return sc_core::sc_elab_and_sim(argc, argv);
 }
