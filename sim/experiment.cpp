@@ -285,7 +285,11 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
   const uint64_t end_ps = static_cast<uint64_t>(sc_core::sc_time_stamp().value());
 
   auto kernel_state = [&] {
-    return fmt::format("{}; {}; {}", og->describe_state(), pf->describe_state(), bs->describe_state());
+    std::string fifos;
+    for (const models::AxisFifo* f : {&og_in, &og_to_pf, &pf_in, &pf_out, &bs_in_f, &bs_out})
+      fifos += fmt::format(" {}={}/{} (in {}, out {})", f->name(), f->size(), f->depth(), f->pushed(), f->popped());
+    return fmt::format("{}; {}; {}; FIFOs:{}", og->describe_state(), pf->describe_state(),
+                       bs->describe_state(), fifos);
   };
   if (!hw.finished) {
     const bool timed_out = end_ps >= static_cast<uint64_t>(e.time_limit_s * 1e12);
