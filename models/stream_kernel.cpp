@@ -52,6 +52,10 @@ class VerilatedKernel final : public StreamKernel {
   }
 
   void cycle(uint64_t cycle, uint64_t now_ps, uint64_t period_ps) override {
+    if (cannot_change(now_ps)) {
+      ++stalled_;
+      return;
+    }
     top_->clk_i = 0;
     for (auto& p : in_) {
       const Beat* b = p.fifo ? p.fifo->head(now_ps) : nullptr;
@@ -97,6 +101,17 @@ class VerilatedKernel final : public StreamKernel {
       runs_.back().cycles = cycle + 1 - runs_.back().start_cycle;
     }
     stalled_ = (waited && !moved) ? stalled_ + 1 : 0;
+  }
+
+  // Skipping evaluation is exact when the kernel is idle, or stalled past its longest
+  // wait state, and none of its ports can move a beat this cycle: its ready and valid
+  // outputs depend on its state alone, so nothing of it can change. Not while tracing, so
+  // the waves show every edge.
+  bool cannot_change(uint64_t now_ps) const {
+    if (fst_ || !((top_->idle_o && stalled_ > 0) || stalled_ > 64)) return false;
+    for (const auto& p : in_)
+      if (*p.pins.tready && p.fifo && p.fifo->head(now_ps)) return false;
+    return !(*out_.pins.tvalid && out_.fifo && !out_.fifo->full());
   }
 
   bool idle() const override { return top_->idle_o && !busy_; }

@@ -61,7 +61,10 @@ class SimulatedXillybus final : public sw::DeviceFiles {
     uint64_t last_ps = 0;  // when the core moved this stream's previous word
     bool eof = false;
   };
-  void spend(uint64_t ps);
+  static uint64_t to_ps(double seconds);
+  static void wait_until(uint64_t t_ps);
+  uint64_t& pending();
+  uint64_t take_pending();
   static uint64_t now_ps() { return static_cast<uint64_t>(sc_core::sc_time_stamp().value()); }
 
   XillybusParams p_;
@@ -73,6 +76,7 @@ class SimulatedXillybus final : public sw::DeviceFiles {
   std::vector<std::pair<std::string, uint64_t>> marks_;
   uint64_t cpu_busy_ps_ = 0, call_ps_ = 0, bytes_down_ = 0, bytes_up_ = 0;
   std::string waiting_on_;
+  std::map<const void*, uint64_t> pending_ps_;
 };
 
 }  // namespace models
