@@ -47,11 +47,6 @@ module bs_kernel #(
 
   // Per-dimension constants: m = floor(box/step), rem = box - m*step,
   // boxes = floor((extent - box)/step) + 1, half = extent/2.
-  logic signed [31:0] mx, my;
-  always_comb begin
-    mx = fp_to_int(fp_div(boxw_q, step_q));
-    my = fp_to_int(fp_div(boxh_q, step_q));
-  end
 
   // Equations 1-3 for one coordinate: the range of boxes [lo, hi] holding it.
   function automatic logic [63:0] box_range(input logic [31:0] v, input logic [31:0] half,
@@ -69,11 +64,6 @@ module bs_kernel #(
     hi = (id < k - 1) ? id : k - 1;
     return {lo, hi};
   endfunction
-  logic [63:0] rx, ry;
-  always_comb begin
-    rx = box_range(px_q, halfx_q, step_q, remx_q, mx_q, kx_q);
-    ry = box_range(py_q, halfy_q, step_q, remy_q, my_q, ky_q);
-  end
 
   wire in_hs = s_axis_tvalid_i && s_axis_tready_o;
   wire out_hs = m_axis_tvalid_o && m_axis_tready_i;
@@ -94,7 +84,11 @@ module bs_kernel #(
     idle_o = (state_q == S_CFG) && (cfg_idx_q == 0);
   end
 
+  // The float chains are evaluated only in the cycle that latches them, once their
+  // operands have been held for the chain's latency.
   always_ff @(posedge clk_i or negedge rst_ni) begin
+    logic signed [31:0] mx, my;
+    logic [63:0] rx, ry;
     if (!rst_ni) begin
       state_q <= S_CFG;
       cfg_idx_q <= '0;
@@ -124,6 +118,8 @@ module bs_kernel #(
           end
         end
         S_CALC: if (wait_q == 0) begin
+          mx = fp_to_int(fp_div(boxw_q, step_q));
+          my = fp_to_int(fp_div(boxh_q, step_q));
           halfx_q <= fp_mul(width_q, HALF);
           halfy_q <= fp_mul(height_q, HALF);
           mx_q <= mx;
@@ -146,6 +142,8 @@ module bs_kernel #(
         S_CHAIN: begin
           if (in_hs) begin pz_q <= s_axis_tdata_i; z_have_q <= 1'b1; end
           if (wait_q == 0 && (z_have_q || in_hs)) begin
+            rx = box_range(px_q, halfx_q, step_q, remx_q, mx_q, kx_q);
+            ry = box_range(py_q, halfy_q, step_q, remy_q, my_q, ky_q);
             {xlo_q, xhi_q} <= rx;
             {ylo_q, yhi_q} <= ry;
             xid_q <= rx[63:32];

@@ -23,12 +23,12 @@ module og_kernel #(
   output logic        idle_o
 );
 `include "fp32.svh"
+`include "cell_coord.svh"
 
   localparam int CELLS = 1 << (2 * GRID_LOG2);
   localparam int L_CHAIN = L_FDIV + L_FADD + L_FMUL + ((L_FPTOSI > L_FCMP) ? L_FPTOSI : L_FCMP);
   localparam int L_UPDATE = (L_FCMP > L_FADD) ? L_FCMP : L_FADD;
   localparam int L_CELL = L_SITOFP + L_FDIV + L_FADD + L_FCMP;
-  localparam logic [31:0] HALF = 32'h3f00_0000;
   localparam logic [31:0] POS_INF = 32'h7f80_0000;
 
   typedef enum logic [3:0] {
@@ -52,24 +52,7 @@ module og_kernel #(
 
   wire [2*GRID_LOG2-1:0] addr = {cy_q, cx_q};
 
-  // Coordinate chain: fptosi((v / extent + 0.5) * grid) and its range check.
-  function automatic logic [31:0] scaled(input logic [31:0] v, input logic [31:0] extent,
-                                         input logic [31:0] grid_f);
-    return fp_mul(fp_add(fp_div(v, extent), HALF), grid_f);
-  endfunction
-  logic [31:0] ux, uy, ix, iy;
-  logic vx, vy;
-  always_comb begin
-    ux = scaled(px_q, width_q, gwf_q);
-    uy = scaled(py_q, height_q, ghf_q);
-    ix = fp_to_int(ux);
-    iy = fp_to_int(uy);
-    vx = !fp_lt(ux, 32'b0) && !fp_is_nan(ux) && ($signed(ix) < $signed(gw_q));
-    vy = !fp_lt(uy, 32'b0) && !fp_is_nan(uy) && ($signed(iy) < $signed(gh_q));
-  end
 
-  logic [31:0] cell_diff;
-  always_comb cell_diff = fp_sub(fp_div(zsum_rd_q, fp_from_int(zcnt_rd_q)), zmin_rd_q);
 
   wire in_hs = s_axis_tvalid_i && s_axis_tready_o;
   wire out_hs = m_axis_tvalid_o && m_axis_tready_i;
@@ -102,6 +85,7 @@ module og_kernel #(
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
+    logic [32:0] cx, cy;
     if (!rst_ni) begin
       state_q <= S_CFG;
       cfg_idx_q <= '0;
@@ -131,9 +115,9 @@ module og_kernel #(
           end
         end
         S_CVT: begin
-          gwf_q <= fp_from_int(gw_q);
-          ghf_q <= fp_from_int(gh_q);
           if (wait_q == 0) begin
+            gwf_q <= fp_from_int(gw_q);
+            ghf_q <= fp_from_int(gh_q);
             {cx_q, cy_q} <= '0;
             state_q <= S_CLR;
           end
@@ -163,9 +147,11 @@ module og_kernel #(
         S_CHAIN: begin
           if (in_hs) begin pz_q <= s_axis_tdata_i; z_have_q <= 1'b1; end
           if (wait_q == 0 && (z_have_q || in_hs)) begin
-            cx_q <= ix[GRID_LOG2-1:0];
-            cy_q <= iy[GRID_LOG2-1:0];
-            state_q <= (vx && vy) ? S_BRAM : S_PLOOP;
+            cx = cell_coord(px_q, width_q, gwf_q, gw_q);
+            cy = cell_coord(py_q, height_q, ghf_q, gh_q);
+            cx_q <= cx[GRID_LOG2-1:0];
+            cy_q <= cy[GRID_LOG2-1:0];
+            state_q <= (cx[32] && cy[32]) ? S_BRAM : S_PLOOP;
           end
         end
         S_BRAM: begin state_q <= S_UPDATE; wait_q <= 6'(L_UPDATE - 1); end
@@ -186,7 +172,7 @@ module og_kernel #(
           if (zcnt_rd_q == 0) begin
             if (out_hs) state_q <= S_CLOOP;
           end else if (wait_q == 0) begin
-            active_q <= fp_lt(thr_q, cell_diff);
+            active_q <= fp_lt(thr_q, fp_sub(fp_div(zsum_rd_q, fp_from_int(zcnt_rd_q)), zmin_rd_q));
             state_q <= S_COUT;
           end
         end

@@ -28,10 +28,10 @@ module pf_kernel #(
   output logic        idle_o
 );
 `include "fp32.svh"
+`include "cell_coord.svh"
 
   localparam int CELLS = 1 << (2 * GRID_LOG2);
   localparam int L_CHAIN = L_FDIV + L_FADD + L_FMUL + ((L_FPTOSI > L_FCMP) ? L_FPTOSI : L_FCMP);
-  localparam logic [31:0] HALF = 32'h3f00_0000;
 
   typedef enum logic [3:0] {
     S_CFG, S_CVT, S_GRID, S_GLOOP, S_RX, S_RY, S_CHAIN, S_BRAM, S_W0, S_W1, S_W2, S_PLOOP,
@@ -49,20 +49,6 @@ module pf_kernel #(
 
   wire [2*GRID_LOG2-1:0] addr = {cy_q, cx_q};
 
-  function automatic logic [31:0] scaled(input logic [31:0] v, input logic [31:0] extent,
-                                         input logic [31:0] grid_f);
-    return fp_mul(fp_add(fp_div(v, extent), HALF), grid_f);
-  endfunction
-  logic [31:0] ux, uy, ix, iy;
-  logic vx, vy;
-  always_comb begin
-    ux = scaled(px_q, width_q, gwf_q);
-    uy = scaled(py_q, height_q, ghf_q);
-    ix = fp_to_int(ux);
-    iy = fp_to_int(uy);
-    vx = !fp_lt(ux, 32'b0) && !fp_is_nan(ux) && ($signed(ix) < $signed(gw_q));
-    vy = !fp_lt(uy, 32'b0) && !fp_is_nan(uy) && ($signed(iy) < $signed(gh_q));
-  end
 
   wire in_hs = s_axis_tvalid_i && s_axis_tready_o;
   wire grid_hs = s_grid_tvalid_i && s_grid_tready_o;
@@ -90,6 +76,7 @@ module pf_kernel #(
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
+    logic [32:0] cx, cy;
     if (!rst_ni) begin
       state_q <= S_CFG;
       cfg_idx_q <= '0;
@@ -117,9 +104,9 @@ module pf_kernel #(
           end
         end
         S_CVT: begin
-          gwf_q <= fp_from_int(gw_q);
-          ghf_q <= fp_from_int(gh_q);
           if (wait_q == 0) begin
+            gwf_q <= fp_from_int(gw_q);
+            ghf_q <= fp_from_int(gh_q);
             {cx_q, cy_q} <= '0;
             state_q <= S_GRID;
           end
@@ -149,9 +136,11 @@ module pf_kernel #(
         S_CHAIN: begin
           if (in_hs) begin pz_q <= s_axis_tdata_i; z_have_q <= 1'b1; end
           if (wait_q == 0 && (z_have_q || in_hs)) begin
-            cx_q <= ix[GRID_LOG2-1:0];
-            cy_q <= iy[GRID_LOG2-1:0];
-            state_q <= (vx && vy) ? S_BRAM : S_PLOOP;
+            cx = cell_coord(px_q, width_q, gwf_q, gw_q);
+            cy = cell_coord(py_q, height_q, ghf_q, gh_q);
+            cx_q <= cx[GRID_LOG2-1:0];
+            cy_q <= cy[GRID_LOG2-1:0];
+            state_q <= (cx[32] && cy[32]) ? S_BRAM : S_PLOOP;
           end
         end
         // The cell read here arrives in S_W0, whose write of x is predicated on it: a

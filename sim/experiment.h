@@ -62,3 +62,10 @@ struct RunResult {
 RunResult run_experiment(const Experiment& e, const RunOptions& o);
 
 }  // namespace sim
+
+namespace sim {
+// Runs each experiment in its own forked process, all at once: SystemC elaborates one
+// design per process, and the caller never elaborates one itself. Errors come back as
+// the exception the run raised (InputError, SimulationFault, or runtime_error).
+std::vector<RunResult> run_isolated(const std::vector<Experiment>& experiments, const RunOptions& o);
+}  // namespace sim

@@ -111,7 +111,21 @@ void reproduce(const std::string& paper, const std::string& dir, const RunOption
   const fs::path src = COSIM_SOURCE_DIR;
   const auto published = load_published((src / "configs/published/cabanes2019.yaml").string());
   const Experiment e = load_experiment((src / "configs/experiments/cabanes2019.yaml").string());
-  const RunResult r = run_experiment(e, o);
+  // How much the figures owe to two readings of the paper the text leaves open: the
+  // program's call granularity, and which points box slicing takes.
+  struct Variant {
+    std::string label;
+    Experiment e;
+  };
+  std::vector<Variant> variants{{"4 KB per call", e}, {"box slicing over the whole cloud", e}};
+  variants[0].e.chunk_bytes = 4096;
+  variants[1].e.box_slicing_input = "all";
+  std::vector<Experiment> runs{e};
+  for (const auto& v : variants) runs.push_back(v.e);
+  RunOptions quiet = o;
+  quiet.progress = false;
+  const std::vector<RunResult> results = run_isolated(runs, quiet);
+  const RunResult& r = results[0];
 
   std::set<std::string> calibrated;
   for (const auto& p : e.platform.params)
@@ -134,6 +148,21 @@ void reproduce(const std::string& paper, const std::string& dir, const RunOption
                        {"error_pct", std::round(err * 100) / 100}, {"basis", basis}});
     md += fmt::format("| {} | {} | {:.1f} | {} | {:+.1f} % | {} | {} |\n", p.id, p.value, sim, p.unit,
                       err, basis, p.source);
+  }
+  md += "\n## Sensitivity to what the paper leaves open\n\n"
+        "The same models and calibration, with one reading changed (not part of figures.json):\n\n"
+        "| figure | published | this reproduction |";
+  for (const auto& v : variants) md += " " + v.label + " |";
+  md += "\n|---|---:|---:|";
+  for (size_t i = 0; i < variants.size(); ++i) md += "---:|";
+  md += "\n";
+  for (const auto& p : published) {
+    const std::string key = p.id.substr(3);
+    if (!f.contains(key)) continue;
+    md += fmt::format("| {} | {} | {:.1f} |", p.id, p.value, f[key].get<double>());
+    for (size_t i = 0; i < variants.size(); ++i)
+      md += fmt::format(" {:.1f} |", results[i + 1].summary["figures"][key].get<double>());
+    md += "\n";
   }
   md += "\nCalibrated parameters (fitted to the figure named, and only to it):\n\n";
   for (const auto& p : e.platform.params)

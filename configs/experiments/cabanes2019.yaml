@@ -30,5 +30,7 @@ kernels:
   pipeline: "off"             # all others default
 integration:
   kind: xillybus
-  chunk_bytes: 4096           # the program's write()/read() buffer
+  # Bytes the program hands to each write()/read(). 12 = one point a call: "The Point
+  # Cloud is then streamed point per point to the occupancy grid IP" (section IV.A).
+  chunk_bytes: 12
   og_to_pf_fifo_depth: 1024   # AXI4-Stream FIFO from the occupancy grid IP to filtering

@@ -46,8 +46,15 @@ xillybus:
     value: 400
     source: "32-bit user FIFO interface at bus_clk 100 MHz, one word a clock (xillydemo.v)"
   call_latency_us:
-    value: 5
-    source: "assumed: a Linux system call and the Xillybus driver's bookkeeping on a 667 MHz A9"
+    value: 0.4102
+    calibrated: p1.hw.og_ms
+    note: >-
+      one write()/read() on a Xillybus device file: system call entry and exit plus the
+      driver's bookkeeping, no public figure found for Xillinux on the A9. With the
+      program making one call per point (the paper streams the cloud "point per point"),
+      fitted so the occupancy grid stage takes Table II's 98 ms; point filtering and box
+      slicing are then predictions. 0.41 us is 274 A9 cycles, in the range of a Linux
+      null system call on a Cortex-A9
   copy_mb_s:
     value: 300
     source: "assumed: A9 memcpy into the driver's coherent DMA buffers"

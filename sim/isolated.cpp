@@ -1,0 +1,76 @@
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <string>
+
+#include "sim/experiment.h"
+
+namespace sim {
+using nlohmann::json;
+
+namespace {
+
+json run_to_json(const Experiment& e, const RunOptions& o) {
+  try {
+    const RunResult r = run_experiment(e, o);
+    return {{"summary", r.summary}, {"host", r.host}};
+  } catch (const sw::InputError& x) {
+    return {{"input_error", x.what()}};
+  } catch (const SimulationFault& x) {
+    return {{"fault", x.what()}};
+  } catch (const std::exception& x) {
+    return {{"error", x.what()}};
+  }
+}
+
+}  // namespace
+
+std::vector<RunResult> run_isolated(const std::vector<Experiment>& experiments, const RunOptions& o) {
+  struct Child {
+    pid_t pid;
+    int fd;
+  };
+  std::vector<Child> children;
+  for (const Experiment& e : experiments) {
+    int p[2];
+    if (::pipe(p) != 0) throw std::runtime_error("pipe failed");
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+      ::close(p[0]);
+      const std::string out = run_to_json(e, o).dump();
+      size_t done = 0;
+      while (done < out.size()) {
+        const ssize_t n = ::write(p[1], out.data() + done, out.size() - done);
+        if (n <= 0) ::_exit(1);
+        done += size_t(n);
+      }
+      ::_exit(0);
+    }
+    ::close(p[1]);
+    children.push_back({pid, p[0]});
+  }
+  std::vector<json> answers;
+  for (const Child& c : children) {
+    std::string text;
+    char buf[65536];
+    ssize_t n;
+    while ((n = ::read(c.fd, buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR))
+      if (n > 0) text.append(buf, size_t(n));
+    ::close(c.fd);
+    int status = 0;
+    ::waitpid(c.pid, &status, 0);
+    answers.push_back(text.empty() ? json{{"error", "a simulation process died"}} : json::parse(text));
+  }
+  std::vector<RunResult> results;
+  for (const json& a : answers) {
+    if (a.contains("input_error")) throw sw::InputError(a["input_error"].get<std::string>());
+    if (a.contains("fault")) throw SimulationFault(a["fault"].get<std::string>());
+    if (a.contains("error")) throw std::runtime_error(a["error"].get<std::string>());
+    results.push_back({a["summary"], a["host"]});
+  }
+  return results;
+}
+
+}  // namespace sim
