@@ -70,6 +70,8 @@ enable_testing()
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
 add_executable(cosim_tests ${TEST_SOURCES} tests/sc_main_stub.cpp)
 target_link_libraries(cosim_tests PRIVATE cosim_sim GTest::gtest GTest::gtest_main)
+verilate(cosim_tests SOURCES tests/fp32_ops.sv TOP_MODULE fp32_ops PREFIX Vfp32_ops
+  INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl VERILATOR_ARGS -O3 -Wall -Wno-UNUSEDSIGNAL)
 target_compile_definitions(cosim_tests PRIVATE
   COSIM_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
   COSIM_BINARY="$<TARGET_FILE:cosim>")
