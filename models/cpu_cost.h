@@ -1,7 +1,10 @@
-// Deterministic CPU cost model: cycles = cpi_scale * sum(count * cycles per class)
-// + stream_bytes * cycles per byte streamed from DRAM. Counts come from what sw/ code
-// executed (sw::OpMix); parameters from the platform YAML, each with its source.
+// Deterministic CPU cost model, a roofline: a stretch of code takes the longer of its
+// computation, cpi_scale * sum(count * cycles per class), and the time to stream its
+// large-array bytes from DRAM at the core's share of the DDR bandwidth (the cores share
+// it, so each is given bandwidth / cores). Counts come from what sw/ code executed
+// (sw::OpMix); parameters from the platform YAML, each with its source.
 #pragma once
+#include <algorithm>
 #include <string>
 
 #include "sw/ops.h"
@@ -14,7 +17,7 @@ struct CpuParams {
   double clock_hz = 1e9;
   double int_alu = 1, branch = 1, load = 1, store = 1;
   double fadd = 1, fmul = 1, fdiv = 1, fcmp = 1, fcvt = 1;
-  double stream_cycles_per_byte = 0;
+  double ddr_bytes_per_s = 1e9;  // the whole DDR interface
   double cpi_scale = 1;
 };
 
@@ -25,7 +28,8 @@ class CpuCost {
     const double core = m.int_alu * p_.int_alu + m.branch * p_.branch + m.load * p_.load +
                         m.store * p_.store + m.fadd * p_.fadd + m.fmul * p_.fmul +
                         m.fdiv * p_.fdiv + m.fcmp * p_.fcmp + m.fcvt * p_.fcvt;
-    return p_.cpi_scale * core + m.stream_bytes * p_.stream_cycles_per_byte;
+    const double memory = double(m.stream_bytes) / (p_.ddr_bytes_per_s / p_.cores) * p_.clock_hz;
+    return std::max(p_.cpi_scale * core, memory);
   }
   // Whole picoseconds, so that every run rounds the same way.
   uint64_t picoseconds(const sw::OpMix& m) const {

@@ -57,12 +57,11 @@ Platform load_platform(const std::string& file) {
     p.cpu.fcmp = c.param("fcmp", 0, 1000).value;
     p.cpu.fcvt = c.param("fcvt", 0, 1000).value;
     c.finish();
-    p.cpu.stream_cycles_per_byte = cpu.param("stream_cycles_per_byte", 0, 1000).value;
     p.cpu.cpi_scale = cpu.param("cpi_scale", 0.01, 100).value;
     cpu.finish();
     Section ddr = ps.section("ddr");
     ddr.text("type");
-    ddr.param("bandwidth_mb_s", 1, 1e6);
+    p.cpu.ddr_bytes_per_s = ddr.param("bandwidth_mb_s", 1, 1e6).value * 1e6;
     ddr.finish();
     ps.finish();
   }

@@ -26,11 +26,6 @@ ps:
       fdiv: {value: 15, source: "Cortex-A9 FPU TRM: VDIV.F32 15 cycles, not pipelined"}
       fcmp: {value: 4, source: "Cortex-A9 FPU TRM: VCMP.F32 4 + VMRS flag transfer"}
       fcvt: {value: 4, source: "Cortex-A9 FPU TRM: VCVT.S32.F32 result latency 4"}
-    stream_cycles_per_byte:
-      value: 0
-      source: >-
-        streaming reads assumed hidden by the L2 prefetcher: the native loops ask for
-        under 200 MB/s per core, far below the DDR3-1066 x32 peak of 4.2 GB/s
     cpi_scale:
       value: 0.5577
       calibrated: p1.sw.og_pf_ms
@@ -40,6 +35,8 @@ ps:
         Table II's 90,230 ms; the box-slicing time is then a prediction
   ddr:
     type: DDR3-1066 x32
+    # The roofline's memory bound (cpu_cost.h): a peak, which the A9 does not reach; the
+    # native loops ask for under 200 MB/s a core, so they stay compute-bound either way.
     bandwidth_mb_s: {value: 4264, source: "ZedBoard HW User's Guide: 533 MHz DDR3, 32-bit"}
 xillybus:
   bandwidth_mb_s:
