@@ -81,3 +81,17 @@ gtest_discover_tests(cosim_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY
 # --- benchmarks (not tests: they time things) -----------------------------------------
 add_executable(bench_kernel_stepping bench/kernel_stepping.cpp)
 target_link_libraries(bench_kernel_stepping PRIVATE cosim_sim)
+
+# The kernels stay readable by yosys (the resource flow synthesises them): each must
+# parse and elaborate. The deeper check (proc, then no multiple drivers or combinational
+# loops) takes minutes for bs_kernel, so it carries the label "slow" and the default
+# suite leaves it out: run it with  ctest --test-dir build -L slow
+find_program(YOSYS yosys)
+if(YOSYS)
+  foreach(kernel og pf bs)
+    set(read "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl ${CMAKE_SOURCE_DIR}/rtl/${kernel}_kernel.sv; hierarchy -check -top ${kernel}_kernel")
+    add_test(NAME Rtl.ReadByYosys.${kernel} COMMAND ${YOSYS} -q -p "${read}")
+    add_test(NAME Rtl.ElaboratesCleanlyInYosys.${kernel} COMMAND ${YOSYS} -q -p "${read}; proc; check -assert")
+    set_tests_properties(Rtl.ElaboratesCleanlyInYosys.${kernel} PROPERTIES LABELS slow)
+  endforeach()
+endif()

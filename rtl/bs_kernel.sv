@@ -59,10 +59,10 @@ module bs_kernel #(
     id = fp_to_int(fp_div(s, step));
     r = fp_sub(s, fp_mul(fp_from_int(id), step));
     overlap = fp_lt(r, rem) ? m : m - 1;
-    if (fp_lt(s, 32'b0) || fp_is_nan(s)) return {32'sd1, 32'sd0};
     lo = (id - overlap > 0) ? id - overlap : 32'sd0;
     hi = (id < k - 1) ? id : k - 1;
-    return {lo, hi};
+    // Left of the map (or NaN): the empty range [1, 0].
+    box_range = (fp_lt(s, 32'b0) || fp_is_nan(s)) ? {32'sd1, 32'sd0} : {lo, hi};
   endfunction
 
   wire in_hs = s_axis_tvalid_i && s_axis_tready_o;

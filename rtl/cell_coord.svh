@@ -8,5 +8,5 @@ function automatic logic [32:0] cell_coord(input logic [31:0] v, input logic [31
   logic [31:0] u, i;
   u = fp_mul(fp_add(fp_div(v, extent), 32'h3f00_0000), grid_f);
   i = fp_to_int(u);
-  return {!fp_lt(u, 32'b0) && !fp_is_nan(u) && ($signed(i) < $signed(grid)), i};
+  cell_coord = {!fp_lt(u, 32'b0) && !fp_is_nan(u) && ($signed(i) < $signed(grid)), i};
 endfunction

@@ -10,28 +10,23 @@
 
 localparam logic [31:0] FP_QNAN = 32'h7fc0_0000;
 
+// Written without `return` (each function assigns its own name): yosys 0.23 reads no
+// SystemVerilog return statements.
+
 function automatic logic fp_is_nan(input logic [31:0] a);
-  return (a[30:23] == 8'hff) && (a[22:0] != 0);
+  fp_is_nan = (a[30:23] == 8'hff) && (a[22:0] != 0);
 endfunction
 function automatic logic fp_is_inf(input logic [31:0] a);
-  return (a[30:23] == 8'hff) && (a[22:0] == 0);
+  fp_is_inf = (a[30:23] == 8'hff) && (a[22:0] == 0);
 endfunction
 function automatic logic fp_is_zero(input logic [31:0] a);  // zero or subnormal
-  return a[30:23] == 8'h00;
+  fp_is_zero = a[30:23] == 8'h00;
 endfunction
 
 function automatic logic [4:0] fp_lzc27(input logic [26:0] v);
-  logic [4:0] n;
-  logic found;
-  n = 5'd27;
-  found = 1'b0;
-  for (int i = 26; i >= 0; i--) begin
-    if (!found && v[i]) begin
-      n = 5'(26 - i);
-      found = 1'b1;
-    end
-  end
-  return n;
+  fp_lzc27 = 5'd27;
+  for (int i = 0; i <= 26; i++)
+    if (v[i]) fp_lzc27 = 5'(26 - i);  // the highest set bit wins
 endfunction
 
 // m[26] is the leading one, m[25:3] the fraction, m[2] guard, m[1] round, m[0] sticky;
@@ -41,16 +36,16 @@ function automatic logic [31:0] fp_round_pack(input logic s, input logic signed 
   logic [24:0] r;
   logic signed [11:0] e2;
   logic up;
-  if (e <= 0) return {s, 31'b0};
   up = m[2] & (m[1] | m[0] | m[3]);
   r = {1'b0, m[26:3]} + 25'(up);
   e2 = e;
   if (r[24]) begin
     r = r >> 1;
-    e2 = e + 1;
+    e2 = e + 12'sd1;
   end
-  if (e2 >= 255) return {s, 8'hff, 23'b0};
-  return {s, e2[7:0], r[22:0]};
+  if (e <= 0) fp_round_pack = {s, 31'b0};
+  else if (e2 >= 255) fp_round_pack = {s, 8'hff, 23'b0};
+  else fp_round_pack = {s, e2[7:0], r[22:0]};
 endfunction
 
 function automatic logic [31:0] fp_add(input logic [31:0] a, input logic [31:0] b);
@@ -61,13 +56,6 @@ function automatic logic [31:0] fp_add(input logic [31:0] a, input logic [31:0] 
   logic [26:0] greater, lesser, diff;
   logic [27:0] sum;
   logic [4:0] lz;
-  if (fp_is_nan(a) || fp_is_nan(b)) return FP_QNAN;
-  if (fp_is_inf(a) && fp_is_inf(b)) return (a[31] == b[31]) ? a : FP_QNAN;
-  if (fp_is_inf(a)) return a;
-  if (fp_is_inf(b)) return b;
-  if (fp_is_zero(a) && fp_is_zero(b)) return {a[31] & b[31], 31'b0};
-  if (fp_is_zero(a)) return b;
-  if (fp_is_zero(b)) return a;
   if (a[30:0] >= b[30:0]) begin x = a; y = b; end
   else begin x = b; y = a; end
   mx = {1'b1, x[22:0]};
@@ -76,19 +64,25 @@ function automatic logic [31:0] fp_add(input logic [31:0] a, input logic [31:0] 
   wide = {my, 26'b0} >> ((d > 8'd50) ? 8'd50 : d);
   lesser = {wide[49:24], |wide[23:0]};
   greater = {mx, 3'b0};
-  if (x[31] == y[31]) begin
-    sum = {1'b0, greater} + {1'b0, lesser};
-    if (sum[27]) return fp_round_pack(x[31], 12'(x[30:23]) + 12'sd1, {sum[27:2], sum[1] | sum[0]});
-    return fp_round_pack(x[31], 12'(x[30:23]), sum[26:0]);
-  end
+  sum = {1'b0, greater} + {1'b0, lesser};
   diff = greater - lesser;
-  if (diff == 0) return 32'h0000_0000;
   lz = fp_lzc27(diff);
-  return fp_round_pack(x[31], 12'(x[30:23]) - 12'(lz), diff << lz);
+  if (fp_is_nan(a) || fp_is_nan(b)) fp_add = FP_QNAN;
+  else if (fp_is_inf(a) && fp_is_inf(b)) fp_add = (a[31] == b[31]) ? a : FP_QNAN;
+  else if (fp_is_inf(a)) fp_add = a;
+  else if (fp_is_inf(b)) fp_add = b;
+  else if (fp_is_zero(a) && fp_is_zero(b)) fp_add = {a[31] & b[31], 31'b0};
+  else if (fp_is_zero(a)) fp_add = b;
+  else if (fp_is_zero(b)) fp_add = a;
+  else if (x[31] == y[31])
+    fp_add = sum[27] ? fp_round_pack(x[31], 12'(x[30:23]) + 12'sd1, {sum[27:2], sum[1] | sum[0]})
+                     : fp_round_pack(x[31], 12'(x[30:23]), sum[26:0]);
+  else if (diff == 0) fp_add = 32'h0000_0000;
+  else fp_add = fp_round_pack(x[31], 12'(x[30:23]) - 12'(lz), diff << lz);
 endfunction
 
 function automatic logic [31:0] fp_sub(input logic [31:0] a, input logic [31:0] b);
-  return fp_add(a, fp_is_nan(b) ? b : {~b[31], b[30:0]});
+  fp_sub = fp_add(a, fp_is_nan(b) ? b : {~b[31], b[30:0]});
 endfunction
 
 function automatic logic [31:0] fp_mul(input logic [31:0] a, input logic [31:0] b);
@@ -96,14 +90,14 @@ function automatic logic [31:0] fp_mul(input logic [31:0] a, input logic [31:0] 
   logic [47:0] p;
   logic signed [11:0] e;
   s = a[31] ^ b[31];
-  if (fp_is_nan(a) || fp_is_nan(b)) return FP_QNAN;
-  if ((fp_is_inf(a) && fp_is_zero(b)) || (fp_is_zero(a) && fp_is_inf(b))) return FP_QNAN;
-  if (fp_is_inf(a) || fp_is_inf(b)) return {s, 8'hff, 23'b0};
-  if (fp_is_zero(a) || fp_is_zero(b)) return {s, 31'b0};
   p = {24'b0, 1'b1, a[22:0]} * {24'b0, 1'b1, b[22:0]};
   e = 12'(a[30:23]) + 12'(b[30:23]) - 12'sd127;
-  if (p[47]) return fp_round_pack(s, e + 12'sd1, {p[47:22], |p[21:0]});
-  return fp_round_pack(s, e, {p[46:21], |p[20:0]});
+  if (fp_is_nan(a) || fp_is_nan(b)) fp_mul = FP_QNAN;
+  else if ((fp_is_inf(a) && fp_is_zero(b)) || (fp_is_zero(a) && fp_is_inf(b))) fp_mul = FP_QNAN;
+  else if (fp_is_inf(a) || fp_is_inf(b)) fp_mul = {s, 8'hff, 23'b0};
+  else if (fp_is_zero(a) || fp_is_zero(b)) fp_mul = {s, 31'b0};
+  else if (p[47]) fp_mul = fp_round_pack(s, e + 12'sd1, {p[47:22], |p[21:0]});
+  else fp_mul = fp_round_pack(s, e, {p[46:21], |p[20:0]});
 endfunction
 
 function automatic logic [31:0] fp_div(input logic [31:0] a, input logic [31:0] b);
@@ -111,41 +105,42 @@ function automatic logic [31:0] fp_div(input logic [31:0] a, input logic [31:0] 
   logic [49:0] q, r;
   logic signed [11:0] e;
   s = a[31] ^ b[31];
-  if (fp_is_nan(a) || fp_is_nan(b)) return FP_QNAN;
-  if ((fp_is_inf(a) && fp_is_inf(b)) || (fp_is_zero(a) && fp_is_zero(b))) return FP_QNAN;
-  if (fp_is_inf(a) || fp_is_zero(b)) return {s, 8'hff, 23'b0};
-  if (fp_is_zero(a) || fp_is_inf(b)) return {s, 31'b0};
   q = {1'b1, a[22:0], 26'b0} / {26'b0, 1'b1, b[22:0]};
   r = {1'b1, a[22:0], 26'b0} % {26'b0, 1'b1, b[22:0]};
   e = 12'(a[30:23]) - 12'(b[30:23]) + 12'sd127;
-  if (q[26]) return fp_round_pack(s, e, {q[26:1], q[0] | (r != 0)});
-  return fp_round_pack(s, e - 12'sd1, {q[25:0], r != 0});
+  if (fp_is_nan(a) || fp_is_nan(b)) fp_div = FP_QNAN;
+  else if ((fp_is_inf(a) && fp_is_inf(b)) || (fp_is_zero(a) && fp_is_zero(b))) fp_div = FP_QNAN;
+  else if (fp_is_inf(a) || fp_is_zero(b)) fp_div = {s, 8'hff, 23'b0};
+  else if (fp_is_zero(a) || fp_is_inf(b)) fp_div = {s, 31'b0};
+  else if (q[26]) fp_div = fp_round_pack(s, e, {q[26:1], q[0] | (r != 0)});
+  else fp_div = fp_round_pack(s, e - 12'sd1, {q[25:0], r != 0});
 endfunction
 
 // Ordered a < b: false if either is NaN; zeros (and subnormals) of either sign are equal.
 function automatic logic fp_lt(input logic [31:0] a, input logic [31:0] b);
   logic [30:0] ma, mb;
   logic sa, sb;
-  if (fp_is_nan(a) || fp_is_nan(b)) return 1'b0;
   ma = fp_is_zero(a) ? 31'b0 : a[30:0];
   mb = fp_is_zero(b) ? 31'b0 : b[30:0];
   sa = fp_is_zero(a) ? 1'b0 : a[31];
   sb = fp_is_zero(b) ? 1'b0 : b[31];
-  if (sa != sb) return sa;
-  return sa ? (ma > mb) : (ma < mb);
+  if (fp_is_nan(a) || fp_is_nan(b)) fp_lt = 1'b0;
+  else if (sa != sb) fp_lt = sa;
+  else fp_lt = sa ? (ma > mb) : (ma < mb);
 endfunction
 
 function automatic logic [31:0] fp_from_int(input logic [31:0] v);
   logic s;
   logic [31:0] mag, norm;
-  int lz;
-  if (v == 0) return 32'b0;
+  logic [5:0] lz;
   s = v[31];
   mag = s ? (~v + 32'd1) : v;
-  lz = 0;
-  for (int i = 0; i <= 31; i++) if (mag[i]) lz = 31 - i;  // the highest set bit wins
+  lz = 6'd0;
+  for (int i = 0; i <= 31; i++)
+    if (mag[i]) lz = 6'(31 - i);  // the highest set bit wins
   norm = mag << lz;
-  return fp_round_pack(s, 12'sd158 - 12'(lz), {norm[31:8], norm[7], norm[6], |norm[5:0]});
+  if (v == 0) fp_from_int = 32'b0;
+  else fp_from_int = fp_round_pack(s, 12'sd158 - 12'(lz), {norm[31:8], norm[7], norm[6], |norm[5:0]});
 endfunction
 
 // Truncation toward zero; NaN gives 0, out-of-range values saturate.
@@ -153,10 +148,10 @@ function automatic logic [31:0] fp_to_int(input logic [31:0] a);
   logic [55:0] mag;
   logic [7:0] e;
   e = a[30:23];
-  if (fp_is_nan(a)) return 32'b0;
-  if (e < 8'd127) return 32'b0;
-  if (e >= 8'd158) return a[31] ? 32'h8000_0000 : 32'h7fff_ffff;
   mag = {32'b0, 1'b1, a[22:0]};
   mag = (e >= 8'd150) ? (mag << (e - 8'd150)) : (mag >> (8'd150 - e));
-  return a[31] ? (~mag[31:0] + 32'd1) : mag[31:0];
+  if (fp_is_nan(a)) fp_to_int = 32'b0;
+  else if (e < 8'd127) fp_to_int = 32'b0;
+  else if (e >= 8'd158) fp_to_int = a[31] ? 32'h8000_0000 : 32'h7fff_ffff;
+  else fp_to_int = a[31] ? (~mag[31:0] + 32'd1) : mag[31:0];
 endfunction

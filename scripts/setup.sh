@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libgtest-dev libfmt-dev libyaml-cpp-dev
   libcli11-dev         # command line
   nlohmann-json3-dev   # summary.json / figures.json
+  yosys                # checks the RTL stays synthesizable (and, later, resources)
 )
 missing=()
 for p in "${packages[@]}"; do
