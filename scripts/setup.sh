@@ -11,6 +11,7 @@ packages=(
   libcli11-dev         # command line
   nlohmann-json3-dev   # summary.json / figures.json
   yosys                # checks the RTL stays synthesizable (and, later, resources)
+  gtkwave              # opens --trace waves; its fst2vcd lets the tests read them
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -3,6 +3,7 @@
 // in its simulated time limit is a simulation fault (exit 3), diagnosed, not a hang.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -22,7 +23,8 @@ std::string small_config(const std::string& extra = "") {
   std::string s = slurp("configs/experiments/cabanes2019.yaml");
   s.replace(s.find("points: 205300"), 14, "points: 20000");
   s += extra;
-  const std::string path = "configs/experiments/.test-small" + std::to_string(extra.size()) + ".yaml";
+  const std::string path = std::string("configs/experiments/.test-") +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
   std::ofstream(path) << s;
   return path;
 }
@@ -49,6 +51,37 @@ TEST(Cli, RunIsDeterministicAndCorrect) {
   EXPECT_GT(s["kernels"]["og"]["cycles"].get<uint64_t>(), 20000u * 26u);
   const auto h = nlohmann::json::parse(slurp(a / "host.json"));
   EXPECT_GT(h["pl_cycles_per_host_second"].get<double>(), 0);
+}
+
+TEST(Cli, TraceWritesEachKernelsWaves) {
+  const auto cfg = small_config();
+  const fs::path dir = fs::temp_directory_path() / "cosim-trace";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ASSERT_EQ(cosim("run " + cfg + " --out " + (dir / "run").string() + " --trace " + (dir / "waves.fst").string()), 0);
+  for (const char* k : {"og", "pf", "bs"}) {
+    const fs::path f = dir / (std::string("waves.") + k + ".fst");
+    ASSERT_TRUE(fs::exists(f)) << f;
+    EXPECT_GT(fs::file_size(f), 1000u) << f;
+    // The AXI4-Stream handshakes are in the waves, and they toggle.
+    const fs::path vcd = dir / (std::string(k) + ".vcd");
+    ASSERT_EQ(std::system(("fst2vcd " + f.string() + " > " + vcd.string() + " 2>/dev/null").c_str()), 0)
+        << "fst2vcd (Debian gtkwave) is needed: scripts/setup.sh installs it";
+    const std::string text = slurp(vcd);
+    EXPECT_NE(text.find("s_axis_tvalid_i"), std::string::npos) << f;
+    EXPECT_NE(text.find("m_axis_tready_i"), std::string::npos) << f;
+    EXPECT_GT(std::count(text.begin(), text.end(), '#'), 100) << "few time steps in " << f;
+  }
+}
+
+// The small configuration's summary is kept in tests/golden/: a change in any kernel's
+// cycles or any modelled time shows here, and in the diff when the golden file is
+// regenerated with scripts/update-golden.sh.
+TEST(Cli, SmallRunMatchesGoldenSummary) {
+  const fs::path out = fs::temp_directory_path() / "cosim-run-golden";
+  ASSERT_EQ(cosim("run tests/golden/small.yaml --out " + out.string()), 0);
+  EXPECT_EQ(slurp(out / "summary.json"), slurp("tests/golden/small.summary.json"))
+      << "regenerate with scripts/update-golden.sh if the change is intended";
 }
 
 TEST(Cli, TimeLimitIsASimulationFault) {
