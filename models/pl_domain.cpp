@@ -32,6 +32,10 @@ void PlDomain::run() {
     const uint64_t local = cycle_ * period_ps_;
     if (local > now_ps()) wait(sc_time(double(local - now_ps()), SC_PS));
     progress.notify(sc_core::SC_ZERO_TIME);
+    if (on_progress_ && now_ps() >= next_progress_ps_) {
+      on_progress_();
+      next_progress_ps_ = now_ps() + 10'000'000'000ull;  // 10 ms
+    }
     if (!frozen()) continue;
     // Sleep until the PS side moves a beat, or the earliest future beat becomes visible.
     uint64_t next = UINT64_MAX;

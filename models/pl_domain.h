@@ -4,6 +4,7 @@
 // changes or a beat becomes visible). FIFOs between kernels of the domain need no
 // synchronisation at all; FIFOs to the PS carry visibility times (axis_fifo.h).
 #pragma once
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -23,6 +24,10 @@ class PlDomain : public sc_core::sc_module {
   void watch_input(AxisFifo* f) { inputs_.push_back(f); }
   uint64_t period_ps() const { return period_ps_; }
   uint64_t cycle() const { return cycle_; }
+  // Called at a synchronisation once every 10 ms of simulated time: progress display.
+  // From here rather than a process of its own, which would keep time moving and turn a
+  // deadlock into a time-out.
+  void on_progress(std::function<void()> f) { on_progress_ = std::move(f); }
 
   sc_core::sc_event fifo_changed;  // notified by the PS side on every push or pop
   sc_core::sc_event progress;      // notified at every synchronisation
@@ -36,6 +41,8 @@ class PlDomain : public sc_core::sc_module {
   uint64_t cycle_ = 0;
   std::vector<StreamKernel*> kernels_;
   std::vector<AxisFifo*> inputs_;
+  std::function<void()> on_progress_;
+  uint64_t next_progress_ps_ = 0;
 };
 
 }  // namespace models

@@ -280,7 +280,15 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
       hw.finished = true;
     }
   });
+  // On a terminal, one line redrawn every 10 ms of simulated time while the PL runs.
+  if (o.progress)
+    pl.on_progress([&] {
+      const auto& m = bus.marks();
+      fmt::print(stderr, "\r[cosim] {:8.3f} s simulated, {:>10} PL cycles, last step: {:<10}",
+                 sc_core::sc_time_stamp().to_seconds(), pl.cycle(), m.empty() ? "start" : m.back().first);
+    });
   sc_core::sc_start(sc_core::sc_time(e.time_limit_s, sc_core::SC_SEC));
+  if (o.progress) fmt::print(stderr, "\n");
   const uint64_t end_ps = static_cast<uint64_t>(sc_core::sc_time_stamp().value());
 
   auto kernel_state = [&] {
