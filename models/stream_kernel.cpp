@@ -54,6 +54,7 @@ class VerilatedKernel final : public StreamKernel {
   void cycle(uint64_t cycle, uint64_t now_ps, uint64_t period_ps) override {
     if (cannot_change(now_ps)) {
       ++stalled_;
+      if (busy_) ++runs_.back().stall_cycles;
       return;
     }
     top_->clk_i = 0;
@@ -101,6 +102,7 @@ class VerilatedKernel final : public StreamKernel {
       runs_.back().cycles = cycle + 1 - runs_.back().start_cycle;
     }
     stalled_ = (waited && !moved) ? stalled_ + 1 : 0;
+    if (busy_ && stalled_) ++runs_.back().stall_cycles;
   }
 
   // Skipping evaluation is exact when the kernel is idle, or stalled past its longest

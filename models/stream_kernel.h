@@ -15,7 +15,8 @@ namespace models {
 
 struct KernelRunRecord {
   uint64_t start_cycle = 0;
-  uint64_t cycles = 0;  // first input beat to return to idle, stalls included
+  uint64_t cycles = 0;        // first input beat to return to idle, stalls included
+  uint64_t stall_cycles = 0;  // of those, cycles waiting on a FIFO with nothing moving
 };
 
 class StreamKernel {

@@ -75,7 +75,7 @@ void SimulatedXillybus::concurrently(const std::vector<std::function<void()>>& t
 
 void SimulatedXillybus::mark(const std::string& label) {
   wait_until(now_ps() + take_pending());
-  marks_.push_back({label, now_ps()});
+  marks_.push_back({label, now_ps(), cpu_busy_ps_});
 }
 
 size_t SimulatedXillybus::write(int fd, const void* buf, size_t n) {

@@ -46,7 +46,12 @@ class SimulatedXillybus final : public sw::DeviceFiles {
   void mark(const std::string& label) override;
   void concurrently(const std::vector<std::function<void()>>& threads) override;
 
-  const std::vector<std::pair<std::string, uint64_t>>& marks() const { return marks_; }
+  struct Mark {
+    std::string label;
+    uint64_t time_ps;
+    uint64_t cpu_busy_ps;  // CPU time spent so far, all threads
+  };
+  const std::vector<Mark>& marks() const { return marks_; }
   uint64_t cpu_busy_ps() const { return cpu_busy_ps_; }
   uint64_t call_ps() const { return call_ps_; }
   uint64_t bytes_down() const { return bytes_down_; }
@@ -73,7 +78,7 @@ class SimulatedXillybus final : public sw::DeviceFiles {
   uint64_t word_ps_;
   std::map<std::string, Endpoint> endpoints_;
   std::vector<Endpoint*> open_;
-  std::vector<std::pair<std::string, uint64_t>> marks_;
+  std::vector<Mark> marks_;
   uint64_t cpu_busy_ps_ = 0, call_ps_ = 0, bytes_down_ = 0, bytes_up_ = 0;
   std::string waiting_on_;
   std::map<const void*, uint64_t> pending_ps_;

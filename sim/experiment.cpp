@@ -95,7 +95,7 @@ Experiment load_experiment(const std::string& file) {
     if (e.cloud != "synthetic" && !fs::path(e.cloud).is_absolute()) e.cloud = (base / e.cloud).string();
     e.scene.points = static_cast<uint64_t>(w.integer("points", 1, 100000000, 205300));
     e.scene.seed = static_cast<uint64_t>(w.integer("seed", 0, INT64_MAX, 1));
-    e.scene.object_fraction = static_cast<float>(w.number("object_fraction", 0, 1, 0.18));
+    e.scene.object_fraction = static_cast<float>(w.number("object_fraction", 0, 1, sw::SceneParams{}.object_fraction));
     e.scene.pedestrians = static_cast<int>(w.integer("pedestrians", 0, 1000, 4));
     e.scene.cars = static_cast<int>(w.integer("cars", 0, 1000, 4));
     e.scene.poles = static_cast<int>(w.integer("poles", 0, 1000, 6));
@@ -285,7 +285,7 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
     pl.on_progress([&] {
       const auto& m = bus.marks();
       fmt::print(stderr, "\r[cosim] {:8.3f} s simulated, {:>10} PL cycles, last step: {:<10}",
-                 sc_core::sc_time_stamp().to_seconds(), pl.cycle(), m.empty() ? "start" : m.back().first);
+                 sc_core::sc_time_stamp().to_seconds(), pl.cycle(), m.empty() ? "start" : m.back().label);
     });
   sc_core::sc_start(sc_core::sc_time(e.time_limit_s, sc_core::SC_SEC));
   if (o.progress) fmt::print(stderr, "\n");
@@ -330,8 +330,11 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
     throw SimulationFault(fmt::format("simulation fault: accelerated output differs from software ({})",
                                       !kept_match ? "kept points" : "box assignments"));
 
-  std::map<std::string, uint64_t> mark;
-  for (const auto& [k, v] : bus.marks()) mark[k] = v;
+  std::map<std::string, uint64_t> mark, cpu_at;
+  for (const auto& m : bus.marks()) {
+    mark[m.label] = m.time_ps;
+    cpu_at[m.label] = m.cpu_busy_ps;
+  }
   const uint64_t period = pl.period_ps();
   auto run_of = [&](const models::StreamKernel& k) -> models::KernelRunRecord {
     return k.runs().empty() ? models::KernelRunRecord{} : k.runs().front();
@@ -371,8 +374,8 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
   const hls::Schedule& S = hls::kSchedule;
   for (const auto* k : {og.get(), pf.get(), bs.get()}) {
     const auto r = run_of(*k);
-    kernels[k->name()] = {{"cycles", r.cycles}, {"start_cycle", r.start_cycle},
-                          {"busy_ms", ms(r.cycles * period)}};
+    kernels[k->name()] = {{"cycles", r.cycles}, {"stall_cycles", r.stall_cycles},
+                          {"start_cycle", r.start_cycle}, {"busy_ms", ms(r.cycles * period)}};
   }
   kernels["schedule"] = {{"coord_chain", S.coord_chain}, {"og_point_in", S.og_point_in},
                          {"og_cell_full", S.og_cell_full}, {"pf_point_kept", S.pf_point_kept},
@@ -380,18 +383,24 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
                          {"bs_assign", S.bs_assign}};
   s["kernels"] = kernels;
   const double bus_bw = e.platform.xillybus.bandwidth_bytes_per_s;
-  auto stage = [&](uint64_t total, uint64_t compute_cycles, double bytes, uint64_t software) {
-    const uint64_t compute = compute_cycles * period;
+  // A stage's time against what bounds it: the kernel computing (its cycles not stalled
+  // on a FIFO), the rest of the stage (the kernel waiting for the program and the bus,
+  // or not yet started), and the bytes it moved at the bus's rate.
+  auto stage = [&](uint64_t total, const models::KernelRunRecord& r, double bytes) {
+    const uint64_t compute = (r.cycles - r.stall_cycles) * period;
     return json{{"total_ms", ms(total)},
-                {"compute_ms", ms(std::min(compute, total))},
-                {"transfer_ms", bytes / bus_bw * 1e3},
-                {"software_ms", ms(software)}};
+                {"kernel_compute_ms", ms(compute)},
+                {"kernel_not_computing_ms", ms(total > compute ? total - compute : 0)},
+                {"bus_transfer_ms", bytes / bus_bw * 1e3}};
   };
   const double pts_bytes = double(cloud.size()) * 12;
   s["stages"] = {
-      {"og", stage(hw_og, og_run.cycles, pts_bytes + 24, 0)},
-      {"pf", stage(hw_pf, pf_run.cycles, pts_bytes + 20 + double(kept.size()) * 12 + 4, 0)},
-      {"bs", stage(hw_bs, bs_run.cycles, double(bs_in.size()) * 12 + 24 + double(boxes.size()) * 16 + 4, 0)}};
+      {"og", stage(hw_og, og_run, pts_bytes + 24)},
+      {"pf", stage(hw_pf, pf_run, pts_bytes + 20 + double(kept.size()) * 12 + 4)},
+      {"bs", stage(hw_bs, bs_run, double(bs_in.size()) * 12 + 24 + double(boxes.size()) * 16 + 4)}};
+  // The program's own time (both cores): packing, system calls, copies, unpacking.
+  s["cpu"] = {{"segmentation_ms", ms(cpu_at["pf.done"] - cpu_at["og.start"])},
+              {"box_slicing_ms", ms(cpu_at["bs.done"] - cpu_at["bs.start"])}};
   s["bus"] = {{"bytes_to_pl", bus.bytes_down()}, {"bytes_to_ps", bus.bytes_up()},
               {"cpu_busy_ms", ms(bus.cpu_busy_ps())}, {"call_and_copy_ms", ms(bus.call_ps())},
               {"og_to_pf_fifo_high_water", og_to_pf.high_water()}};

@@ -32,7 +32,9 @@ struct SceneParams {
   float ground_z = -1.73f;      // HDL-64E mounted 1.73 m above the road (KITTI)
   float ground_noise = 0.03f;   // m, standard deviation
   int pedestrians = 4, cars = 4, poles = 6, walls = 3;
-  float object_fraction = 0.18f;  // share of points on objects, rest on the ground
+  // Share of points on objects, rest on the ground: 0.27 makes Table I's segmentation keep
+  // 30 % of the points, as it does on KITTI frame hdl64_full_000000.
+  float object_fraction = 0.27f;
 };
 PointCloud synthetic_scene(const SceneParams& p);
 

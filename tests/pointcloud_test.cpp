@@ -44,8 +44,7 @@ TEST(PointCloud, SyntheticSceneKeepsAboutWhatKittiKeeps) {
   ASSERT_EQ(c.size(), 205300u);
   const auto kept = sw::filter_points(c, sw::occupancy_grid(c, {}), {});
   const double share = double(kept.size()) / double(c.size());
-  EXPECT_GT(share, 0.2);
-  EXPECT_LT(share, 0.4);
+  EXPECT_NEAR(share, 31884.0 / 106303.0, 0.005);  // the KITTI frame's share, measured above
   EXPECT_EQ(sw::synthetic_scene({}).size(), c.size());
   EXPECT_EQ(std::memcmp(sw::synthetic_scene({}).data(), c.data(), c.size() * 12), 0);
 }

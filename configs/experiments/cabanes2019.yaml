@@ -9,7 +9,7 @@ workload:
   # Share of points on objects. With it the synthetic scene keeps 30 % of its points
   # under Table I's segmentation, as KITTI frame hdl64_full_000000 does (measured: 31,884
   # of 106,303 in-map points); chosen from that real frame, not from any published time.
-  object_fraction: 0.18
+  object_fraction: 0.27
 segmentation:                 # Table I
   threshold_m: 0.5
   width_m: 40
