@@ -13,6 +13,7 @@
 #include <systemc>
 
 #include "models/axis_fifo.h"
+#include "models/function_thread.h"
 #include "models/pl_domain.h"
 #include "models/stream_kernel.h"
 #include "sw/pointcloud.h"
@@ -63,13 +64,7 @@ extern "C" int sc_main(int argc, char** argv) {
   pl.add_kernel(k.get());
   pl.watch_input(&in);
   std::vector<std::chrono::steady_clock::time_point> ends;
-  struct Monitor : sc_core::sc_module {
-    SC_HAS_PROCESS(Monitor);
-    std::function<void()> body;
-    Monitor(sc_core::sc_module_name n, std::function<void()> b) : sc_module(n), body(std::move(b)) { SC_THREAD(run); }
-    void run() { body(); }
-  };
-  Monitor monitor("monitor", [&] {
+  models::FunctionThread monitor("monitor", [&] {
     ends.push_back(std::chrono::steady_clock::now());
     while (ends.size() <= size_t(kRuns)) {
       wait(pl.progress);

@@ -15,6 +15,7 @@
 #include "hls/kernels.h"
 #include "hls/schedule.h"
 #include "models/axis_fifo.h"
+#include "models/function_thread.h"
 #include "models/pl_domain.h"
 #include "models/stream_kernel.h"
 #include "sw/accelerated.h"
@@ -247,18 +248,7 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
 
   HwOutcome hw;
   uint64_t sw_stage_ps[2] = {0, 0};
-  struct Cpu : sc_core::sc_module {
-    SC_HAS_PROCESS(Cpu);
-    std::function<void()> body;
-    Cpu(sc_core::sc_module_name n, std::function<void()> b) : sc_module(n), body(std::move(b)) {
-      SC_THREAD(run);
-    }
-    void run() {
-      body();
-      sc_core::sc_stop();
-    }
-  };
-  Cpu cpu_thread("cpu0", [&] {
+  models::FunctionThread cpu_thread("cpu0", [&] {
     try {
       sw::PointCloud hw_kept = kept;
       // A stage mapped to software runs the native code on the A9, charged by its model.
@@ -279,6 +269,7 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
       hw.error = ex.what();
       hw.finished = true;
     }
+    sc_core::sc_stop();
   });
   // On a terminal, one line redrawn every 10 ms of simulated time while the PL runs.
   if (o.progress)

@@ -30,7 +30,8 @@ class DeviceError : public std::runtime_error {
 };
 
 // chunk_bytes: the buffer the program packs and hands to each write()/read().
-// Marks "og.start", "og.done"(grid complete), "pf.done", "bs.start", "bs.done".
+// Marks "og.start" and "pf.done" around segmentation, "bs.start" and "bs.done" around box
+// slicing: the timestamps Table II's per-IP times are taken from.
 PointCloud segment_on_fpga(DeviceFiles& dev, const PointCloud& cloud, const SegParams& p,
                            size_t chunk_bytes, const XillybusDevices& files = {});
 std::vector<HwBox> slice_on_fpga(DeviceFiles& dev, const PointCloud& cloud, const SegParams& p,
