@@ -13,6 +13,7 @@ struct Beat {
   uint32_t data = 0;
   bool last = false;
   uint64_t visible_ps = 0;
+  uint8_t keep = 0xf;  // TKEEP: which of the four bytes are data (a DMA's last beat)
 };
 
 class AxisFifo {

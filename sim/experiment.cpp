@@ -278,7 +278,8 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
       fmt::print(stderr, "\r[cosim] {:8.3f} s simulated, {:>10} PL cycles, last step: {:<10}",
                  sc_core::sc_time_stamp().to_seconds(), pl.cycle(), m.empty() ? "start" : m.back().label);
     });
-  sc_core::sc_start(sc_core::sc_time(e.time_limit_s, sc_core::SC_SEC));
+  // Exit on starvation: a deadlock then ends the run at the time it happened.
+  sc_core::sc_start(sc_core::sc_time(e.time_limit_s, sc_core::SC_SEC), sc_core::SC_EXIT_ON_STARVATION);
   if (o.progress) fmt::print(stderr, "\n");
   const uint64_t end_ps = static_cast<uint64_t>(sc_core::sc_time_stamp().value());
 

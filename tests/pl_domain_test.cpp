@@ -1,6 +1,6 @@
 // The PL clock domain in SystemC: beats that become visible between clock edges, pushed
 // while every kernel sleeps, still wake the domain (it once slept through them until the
-// time limit). ctest runs each test in its own process, so each may elaborate SystemC.
+// time limit).
 #include <gtest/gtest.h>
 
 #include <systemc>
@@ -8,6 +8,7 @@
 #include "hls/fp32.h"
 #include "models/pl_domain.h"
 #include "models/stream_kernel.h"
+#include "tests/systemc_process.h"
 
 namespace {
 
@@ -36,7 +37,7 @@ struct Producer : sc_core::sc_module {
 
 }  // namespace
 
-TEST(PlDomain, WakesForBeatsVisibleBetweenClockEdges) {
+TEST(PlDomain, WakesForBeatsVisibleBetweenClockEdges) { IN_OWN_PROCESS({
   models::PlDomain pl("pl", 100e6, 1000);
   auto og = models::make_kernel("og");
   models::AxisFifo in("in", 64), out("out", 64);
@@ -49,4 +50,4 @@ TEST(PlDomain, WakesForBeatsVisibleBetweenClockEdges) {
   EXPECT_EQ(out.size(), 16u);  // the whole 4 x 4 grid came out
   ASSERT_EQ(og->runs().size(), 1u);
   EXPECT_GT(og->runs()[0].cycles, 0u);
-}
+}); }

@@ -1,0 +1,26 @@
+// SystemC elaborates one design per process. A test that builds one runs its body in a
+// child process (a gtest death test), so the whole binary can run in one go as well
+// as one test a process under ctest. The child exits 0 only if no assertion failed; its
+// failure messages go to its stdout, which the death test does not show: see below.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <functional>
+
+// COSIM_TEST_NO_FORK=1 runs the body in the test's own process instead, to see its
+// failures in full (run one such test at a time then).
+inline void in_own_process(const std::function<void()>& body) {
+  if (std::getenv("COSIM_TEST_NO_FORK")) return body();
+  // "threadsafe": the child re-executes this binary for this one test, so it starts with
+  // no SystemC design and none of the threads a Verilated model may leave behind.
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        body();
+        std::exit(::testing::Test::HasFailure() ? 1 : 0);
+      },
+      ::testing::ExitedWithCode(0), "");
+}
+
+#define IN_OWN_PROCESS(...) in_own_process([&] { __VA_ARGS__; })
