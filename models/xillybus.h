@@ -16,6 +16,7 @@
 #include <systemc>
 
 #include "models/axis_fifo.h"
+#include "models/cpu_clock.h"
 #include "models/cpu_cost.h"
 #include "models/pl_domain.h"
 #include "sw/device.h"
@@ -52,7 +53,7 @@ class SimulatedXillybus final : public sw::DeviceFiles {
     uint64_t cpu_busy_ps;  // CPU time spent so far, all threads
   };
   const std::vector<Mark>& marks() const { return marks_; }
-  uint64_t cpu_busy_ps() const { return cpu_busy_ps_; }
+  uint64_t cpu_busy_ps() const { return cpu_.busy_ps(); }
   uint64_t call_ps() const { return call_ps_; }
   uint64_t bytes_down() const { return bytes_down_; }
   uint64_t bytes_up() const { return bytes_up_; }
@@ -66,22 +67,16 @@ class SimulatedXillybus final : public sw::DeviceFiles {
     uint64_t last_ps = 0;  // when the core moved this stream's previous word
     bool eof = false;
   };
-  static uint64_t to_ps(double seconds);
-  static void wait_until(uint64_t t_ps);
-  uint64_t& pending();
-  uint64_t take_pending();
-  static uint64_t now_ps() { return static_cast<uint64_t>(sc_core::sc_time_stamp().value()); }
 
   XillybusParams p_;
-  const CpuCost& cpu_;
+  CpuClock cpu_;
   PlDomain& pl_;
   uint64_t word_ps_;
   std::map<std::string, Endpoint> endpoints_;
   std::vector<Endpoint*> open_;
   std::vector<Mark> marks_;
-  uint64_t cpu_busy_ps_ = 0, call_ps_ = 0, bytes_down_ = 0, bytes_up_ = 0;
+  uint64_t call_ps_ = 0, bytes_down_ = 0, bytes_up_ = 0;
   std::string waiting_on_;
-  std::map<const void*, uint64_t> pending_ps_;
 };
 
 }  // namespace models
