@@ -1,0 +1,60 @@
+#include "models/ps_mmio.h"
+
+#include <fmt/format.h>
+
+namespace models {
+
+SimulatedPsMmio::SimulatedPsMmio(PsMmioParams p, CpuClock& cpu, AxiDma& dma, Memory& mem,
+                                 uint64_t heap_base, const AxisFifo& mm2s, const AxisFifo& s2mm)
+    : p_(p), cpu_(cpu), dma_(dma), mem_(mem), next_free_(heap_base), mm2s_(mm2s), s2mm_(s2mm) {}
+
+void SimulatedPsMmio::access() {
+  const uint64_t t = CpuClock::to_ps(p_.register_access_s);
+  cpu_.busy(t);
+  CpuClock::wait_until(CpuClock::now_ps() + cpu_.take_pending() + t);
+  ++accesses_;
+}
+
+uint32_t SimulatedPsMmio::read32(uint32_t offset) {
+  access();
+  const uint32_t v = dma_.read(offset);
+  // Anything the DMA did (a beat in or out, a register change) restarts the stall clock.
+  const uint64_t signature = (uint64_t(mm2s_.pushed()) * 1000003u) ^ (uint64_t(s2mm_.popped()) << 20) ^
+                             (uint64_t(dma_.read(dma::MM2S_DMASR)) << 40) ^ dma_.read(dma::S2MM_DMASR);
+  if (signature != seen_signature_) {
+    seen_signature_ = signature;
+    seen_since_ps_ = CpuClock::now_ps();
+  } else if (CpuClock::now_ps() - seen_since_ps_ > CpuClock::to_ps(p_.stall_limit_s)) {
+    throw StallFault(fmt::format("the program polls the DMA, which has not changed for {:.0f} ms: {}",
+                                 p_.stall_limit_s * 1e3, dma_.describe()));
+  }
+  return v;
+}
+
+void SimulatedPsMmio::write32(uint32_t offset, uint32_t value) {
+  access();
+  dma_.write(offset, value);
+}
+
+sw::DmaBuffer SimulatedPsMmio::allocate(size_t bytes) {
+  const uint64_t align = p_.cache_line_bytes;
+  const uint64_t addr = (next_free_ + align - 1) / align * align;
+  if (mem_.check(addr, bytes, true) != Memory::Access::ok)
+    throw std::runtime_error(fmt::format("cannot allocate a {}-byte DMA buffer: DRAM exhausted", bytes));
+  next_free_ = addr + bytes;
+  return {mem_.at(addr), addr, bytes};
+}
+
+void SimulatedPsMmio::cache_op(const sw::DmaBuffer& b) {
+  if (p_.coherent) return;
+  const uint64_t lines = (b.bytes + p_.cache_line_bytes - 1) / p_.cache_line_bytes;
+  const uint64_t t = CpuClock::to_ps(double(lines) * p_.cache_op_per_line_s);
+  cache_ps_ += t;
+  cpu_.busy(t);
+  CpuClock::wait_until(CpuClock::now_ps() + cpu_.take_pending() + t);
+}
+
+void SimulatedPsMmio::flush(const sw::DmaBuffer& b) { cache_op(b); }
+void SimulatedPsMmio::invalidate(const sw::DmaBuffer& b) { cache_op(b); }
+
+}  // namespace models

@@ -1,0 +1,66 @@
+// The PS side of memory-mapped IP in the simulator: sw::Mmio on an AXI DMA's registers,
+// reached over a general-purpose AXI port with a fixed access latency, and sw::DmaMemory
+// on the model's DRAM. The CPU's view of a DMA buffer is the DRAM itself, so flush and
+// invalidate cost time (one operation a cache line) but move no data; with a coherent
+// port (ACP) they cost nothing.
+//
+// A program polling a register that no longer changes, while nothing moves on the DMA's
+// streams, is a simulation fault after `stall_limit_s` of simulated time: PYNQ's wait()
+// on a channel that never completes would otherwise spin until the time limit.
+#pragma once
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "models/axi_dma.h"
+#include "models/cpu_clock.h"
+#include "models/memory.h"
+#include "sw/mmio.h"
+
+namespace models {
+
+struct PsMmioParams {
+  double register_access_s = 150e-9;   // one 32-bit read or write over M_AXI_HPM/GP
+  size_t cache_line_bytes = 64;
+  double cache_op_per_line_s = 20e-9;  // DC CVAC / DC IVAC, one line
+  bool coherent = false;               // buffers on a cache-coherent port (ACP/HPC)
+  double stall_limit_s = 0.05;
+};
+
+class StallFault : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class SimulatedPsMmio final : public sw::Mmio, public sw::DmaMemory {
+ public:
+  SimulatedPsMmio(PsMmioParams p, CpuClock& cpu, AxiDma& dma, Memory& mem, uint64_t heap_base,
+                  const AxisFifo& mm2s, const AxisFifo& s2mm);
+
+  uint32_t read32(uint32_t offset) override;
+  void write32(uint32_t offset, uint32_t value) override;
+  sw::DmaBuffer allocate(size_t bytes) override;
+  void flush(const sw::DmaBuffer& b) override;
+  void invalidate(const sw::DmaBuffer& b) override;
+  void account(const sw::OpMix& executed) override { cpu_.account(executed); }
+
+  uint64_t cache_maintenance_ps() const { return cache_ps_; }
+  uint64_t register_accesses() const { return accesses_; }
+
+ private:
+  void access();
+  void cache_op(const sw::DmaBuffer& b);
+
+  PsMmioParams p_;
+  CpuClock& cpu_;
+  AxiDma& dma_;
+  Memory& mem_;
+  uint64_t next_free_;
+  const AxisFifo& mm2s_;
+  const AxisFifo& s2mm_;
+  uint64_t cache_ps_ = 0, accesses_ = 0;
+  // Stall detection: what was last seen, and since when it has not changed.
+  uint64_t seen_signature_ = 0, seen_since_ps_ = 0;
+};
+
+}  // namespace models
