@@ -153,6 +153,11 @@ void AxiDma::run_s2mm() {
   }
 }
 
+uint64_t AxiDma::progress_signature() const {
+  return (uint64_t(out_.pushed()) * 1000003u) ^ (uint64_t(in_.popped()) << 20) ^
+         (uint64_t(read(MM2S_DMASR)) << 40) ^ read(S2MM_DMASR);
+}
+
 bool AxiDma::mm2s_interrupt() const {
   return (read(MM2S_DMASR) & read(MM2S_DMACR) & (IOC_IRQ | DLY_IRQ | ERR_IRQ)) != 0;
 }

@@ -26,6 +26,7 @@
 
 #include "models/axis_fifo.h"
 #include "models/memory.h"
+#include "models/mmio_device.h"
 #include "models/register_file.h"
 
 namespace models {
@@ -50,7 +51,7 @@ constexpr uint32_t HALTED = 1u << 0, IDLE = 1u << 1, DMA_INT_ERR = 1u << 4, DMA_
                    DMA_DEC_ERR = 1u << 6, IOC_IRQ = 1u << 12, DLY_IRQ = 1u << 13, ERR_IRQ = 1u << 14;
 }  // namespace dma
 
-class AxiDma : public sc_core::sc_module {
+class AxiDma : public sc_core::sc_module, public MmioDevice {
  public:
   SC_HAS_PROCESS(AxiDma);
   // mm2s_out / s2mm_in: the streams (not owned). data_moved is notified after this model
@@ -61,10 +62,13 @@ class AxiDma : public sc_core::sc_module {
 
   uint32_t read(uint32_t offset) const { return regs_.read(offset); }
   void write(uint32_t offset, uint32_t value) { regs_.write(offset, value); }
+  uint32_t mmio_read(uint32_t offset) override { return read(offset); }
+  void mmio_write(uint32_t offset, uint32_t value) override { write(offset, value); }
+  uint64_t progress_signature() const override;
   bool mm2s_interrupt() const;
   bool s2mm_interrupt() const;
   // What each channel is doing, for a fault's diagnosis.
-  std::string describe() const;
+  std::string describe() const override;
   uint64_t s2mm_bytes_in_flight() const { return s2mm_.received; }
   sc_core::sc_event& done() { return done_; }  // any transfer completed or failed
 

@@ -4,9 +4,9 @@
 
 namespace models {
 
-SimulatedPsMmio::SimulatedPsMmio(PsMmioParams p, CpuClock& cpu, AxiDma& dma, Memory& mem,
-                                 uint64_t heap_base, const AxisFifo& mm2s, const AxisFifo& s2mm)
-    : p_(p), cpu_(cpu), dma_(dma), mem_(mem), next_free_(heap_base), mm2s_(mm2s), s2mm_(s2mm) {}
+SimulatedPsMmio::SimulatedPsMmio(PsMmioParams p, CpuClock& cpu, MmioDevice& device, Memory& mem,
+                                 uint64_t heap_base)
+    : p_(p), cpu_(cpu), device_(device), mem_(mem), next_free_(heap_base) {}
 
 void SimulatedPsMmio::access() {
   const uint64_t t = CpuClock::to_ps(p_.register_access_s);
@@ -17,23 +17,22 @@ void SimulatedPsMmio::access() {
 
 uint32_t SimulatedPsMmio::read32(uint32_t offset) {
   access();
-  const uint32_t v = dma_.read(offset);
-  // Anything the DMA did (a beat in or out, a register change) restarts the stall clock.
-  const uint64_t signature = (uint64_t(mm2s_.pushed()) * 1000003u) ^ (uint64_t(s2mm_.popped()) << 20) ^
-                             (uint64_t(dma_.read(dma::MM2S_DMASR)) << 40) ^ dma_.read(dma::S2MM_DMASR);
+  const uint32_t v = device_.mmio_read(offset);
+  // Anything the device did restarts the stall clock.
+  const uint64_t signature = device_.progress_signature();
   if (signature != seen_signature_) {
     seen_signature_ = signature;
     seen_since_ps_ = CpuClock::now_ps();
   } else if (CpuClock::now_ps() - seen_since_ps_ > CpuClock::to_ps(p_.stall_limit_s)) {
-    throw StallFault(fmt::format("the program polls the DMA, which has not changed for {:.0f} ms: {}",
-                                 p_.stall_limit_s * 1e3, dma_.describe()));
+    throw StallFault(fmt::format("the program polls a device that has not changed for {:.0f} ms: {}",
+                                 p_.stall_limit_s * 1e3, device_.describe()));
   }
   return v;
 }
 
 void SimulatedPsMmio::write32(uint32_t offset, uint32_t value) {
   access();
-  dma_.write(offset, value);
+  device_.mmio_write(offset, value);
 }
 
 sw::DmaBuffer SimulatedPsMmio::allocate(size_t bytes) {

@@ -1,18 +1,19 @@
-// The PS side of memory-mapped IP in the simulator: sw::Mmio on an AXI DMA's registers,
-// reached over a general-purpose AXI port with a fixed access latency, and sw::DmaMemory
+// The PS side of memory-mapped IP in the simulator: sw::Mmio on one IP's registers
+// (models/mmio_device.h), reached over a general-purpose AXI port with a fixed access
+// latency, and sw::DmaMemory
 // on the model's DRAM. The CPU's view of a DMA buffer is the DRAM itself, so flush and
 // invalidate cost time (one operation a cache line) but move no data; with a coherent
 // port (ACP) they cost nothing.
 //
-// A program polling a register that no longer changes, while nothing moves on the DMA's
-// streams, is a simulation fault after `stall_limit_s` of simulated time: PYNQ's wait()
-// on a channel that never completes would otherwise spin until the time limit.
+// A program polling a device that does nothing any more (its progress signature stays
+// put) is a simulation fault after `stall_limit_s` of simulated time: PYNQ's wait() on a
+// DMA channel that never completes would otherwise spin until the time limit.
 #pragma once
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 
-#include "models/axi_dma.h"
+#include "models/mmio_device.h"
 #include "models/cpu_clock.h"
 #include "models/memory.h"
 #include "sw/mmio.h"
@@ -34,8 +35,7 @@ class StallFault : public std::runtime_error {
 
 class SimulatedPsMmio final : public sw::Mmio, public sw::DmaMemory {
  public:
-  SimulatedPsMmio(PsMmioParams p, CpuClock& cpu, AxiDma& dma, Memory& mem, uint64_t heap_base,
-                  const AxisFifo& mm2s, const AxisFifo& s2mm);
+  SimulatedPsMmio(PsMmioParams p, CpuClock& cpu, MmioDevice& device, Memory& mem, uint64_t heap_base);
 
   uint32_t read32(uint32_t offset) override;
   void write32(uint32_t offset, uint32_t value) override;
@@ -53,11 +53,9 @@ class SimulatedPsMmio final : public sw::Mmio, public sw::DmaMemory {
 
   PsMmioParams p_;
   CpuClock& cpu_;
-  AxiDma& dma_;
+  MmioDevice& device_;
   Memory& mem_;
   uint64_t next_free_;
-  const AxisFifo& mm2s_;
-  const AxisFifo& s2mm_;
   uint64_t cache_ps_ = 0, accesses_ = 0;
   // Stall detection: what was last seen, and since when it has not changed.
   uint64_t seen_signature_ = 0, seen_since_ps_ = 0;

@@ -30,7 +30,7 @@ struct System {
   sw::DmaChannel mm2s{ps, ps, sw::DmaChannel::Direction::mm2s};
   sw::DmaChannel s2mm{ps, ps, sw::DmaChannel::Direction::s2mm};
   explicit System(PsMmioParams p = {})
-      : dma("dma", {}, mem, fifo, fifo, moved, moved), ps(p, clock, dma, mem, kBase, fifo, fifo) {}
+      : dma("dma", {}, mem, fifo, fifo, moved, moved), ps(p, clock, dma, mem, kBase) {}
 };
 
 // Runs `body` as the CPU's program; returns the message of what it threw, or "".

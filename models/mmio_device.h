@@ -1,0 +1,21 @@
+// An IP the PS reaches through memory-mapped registers (AXI DMA, AXI4-Stream FIFO), as
+// the simulated PS's MMIO backend sees it.
+#pragma once
+#include <cstdint>
+#include <string>
+
+namespace models {
+
+class MmioDevice {
+ public:
+  virtual ~MmioDevice() = default;
+  // Register access as software sees it; reads may have side effects (popping a FIFO).
+  virtual uint32_t mmio_read(uint32_t offset) = 0;
+  virtual void mmio_write(uint32_t offset, uint32_t value) = 0;
+  // Changes whenever the device does anything (a beat moved, a status bit changed): a
+  // program polling a device whose signature stays put is waiting for nothing.
+  virtual uint64_t progress_signature() const = 0;
+  virtual std::string describe() const = 0;
+};
+
+}  // namespace models
