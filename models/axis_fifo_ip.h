@@ -1,0 +1,87 @@
+// Xilinx AXI4-Stream FIFO (axi_fifo_mm_s, PG080) in store-and-forward mode, as a PS
+// program drives it by programmed I/O: every 32-bit word crosses the AXI4-Lite port as
+// one register access.
+//  - Transmit: words written to TDFD fill the transmit FIFO (TDFV counts the vacancy);
+//    writing the packet's byte count to TLR sends that many bytes on the stream, TLAST
+//    on the last beat, and sets ISR.TC when done.
+//  - Receive: a packet is stored until its TLAST, then ISR.RC is set and it counts in
+//    RDFO; reading RLR gives its byte count, then RDFD gives its words.
+//  - Errors latched in ISR: TPOE (a TDFD write to a full FIFO), TSE (TLR asks for more
+//    bytes than the FIFO holds), RPUE (an RDFD read with nothing to read), RPURE (an RLR
+//    read with no packet), RPORE (an RDFD read past the packet's length).
+//  - Writing 0xA5 to TDFR / RDFR / SRR resets the transmit FIFO / receive FIFO / core,
+//    setting TRC / RRC. ISR bits clear on writing 1.
+// Bit positions as Linux's drivers/staging/axis-fifo/axis-fifo.c and Xilinx's
+// xllfifo_hw.h name them. Not modelled: cut-through mode, the AXI4 data port, TDEST,
+// and the few FIFO locations the hardware keeps for itself.
+#pragma once
+#include <cstdint>
+#include <deque>
+#include <string>
+
+#include <systemc>
+
+#include "models/axis_fifo.h"
+#include "models/mmio_device.h"
+#include "models/register_file.h"
+
+namespace models {
+
+namespace pio {
+constexpr uint32_t ISR = 0x00, IER = 0x04, TDFR = 0x08, TDFV = 0x0c, TDFD = 0x10, TLR = 0x14,
+                   RDFR = 0x18, RDFO = 0x1c, RDFD = 0x20, RLR = 0x24, SRR = 0x28, TDR = 0x2c,
+                   RDR = 0x30;
+constexpr uint32_t RESET_KEY = 0xa5;
+constexpr uint32_t RPURE = 1u << 31, RPORE = 1u << 30, RPUE = 1u << 29, TPOE = 1u << 28,
+                   TC = 1u << 27, RC = 1u << 26, TSE = 1u << 25, TRC = 1u << 24, RRC = 1u << 23;
+}  // namespace pio
+
+struct AxisFifoIpParams {
+  uint32_t tx_depth_words = 512;
+  uint32_t rx_depth_words = 512;
+  double stream_clock_hz = 100e6;  // one beat a cycle out of the transmit FIFO
+};
+
+class AxisFifoIp : public sc_core::sc_module, public MmioDevice {
+ public:
+  SC_HAS_PROCESS(AxisFifoIp);
+  // tx_out / rx_in: the streams to and from the PL (not owned); data_moved is notified
+  // after this model pushes or pops a beat, more_data is waited on for input or space.
+  AxisFifoIp(sc_core::sc_module_name name, AxisFifoIpParams p, AxisFifo& tx_out, AxisFifo& rx_in,
+             sc_core::sc_event& data_moved, sc_core::sc_event& more_data);
+
+  uint32_t mmio_read(uint32_t offset) override;
+  void mmio_write(uint32_t offset, uint32_t value) override;
+  uint64_t progress_signature() const override;
+  std::string describe() const override;
+  bool interrupt() const { return (regs_.read(pio::ISR) & regs_.read(pio::IER)) != 0; }
+
+ private:
+  struct Packet {
+    std::deque<uint32_t> words;
+    uint32_t bytes = 0;
+  };
+  void transmit();
+  void receive();
+  void reset_tx();
+  void reset_rx();
+  uint32_t rx_words_stored() const;
+  static uint64_t now_ps() { return static_cast<uint64_t>(sc_core::sc_time_stamp().value()); }
+
+  AxisFifoIpParams p_;
+  AxisFifo& tx_out_;
+  AxisFifo& rx_in_;
+  sc_core::sc_event& data_moved_;
+  sc_core::sc_event& more_data_;
+  RegisterFile regs_;
+  std::deque<uint32_t> tx_;        // words written, not yet sent
+  std::deque<uint32_t> tx_lengths_;  // TLR writes waiting to be sent
+  sc_core::sc_event tx_start_;
+  std::deque<Packet> rx_done_;     // complete packets
+  Packet rx_partial_;              // the packet arriving
+  Packet reading_;                 // the packet software is reading (after RLR)
+  bool have_reading_ = false;
+  uint64_t beat_ps_;
+};
+
+}  // namespace models

@@ -1,0 +1,160 @@
+// The AXI4-Stream FIFO model (PG080) and its programmed-I/O driver on a loopback: a packet
+// round trip, vacancy and occupancy, TC/RC and write-1-to-clear, the error bits, the 0xA5
+// resets, the cost of one register access a word, and a stream without TLAST reported as
+// a stall.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "models/axis_fifo_ip.h"
+#include "models/function_thread.h"
+#include "models/memory.h"
+#include "models/ps_mmio.h"
+#include "sw/axis_fifo_driver.h"
+#include "tests/systemc_process.h"
+
+using namespace models;
+using namespace models::pio;
+
+namespace {
+
+struct System {
+  AxisFifo loop{"loop", 16};
+  sc_core::sc_event moved;
+  Memory mem{0, 4096};
+  CpuCost cost{CpuParams{}};
+  CpuClock clock{cost};
+  AxisFifoIp fifo;
+  SimulatedPsMmio ps;
+  sw::StreamFifo driver{ps, ps};
+  System() : fifo("fifo", {}, loop, loop, moved, moved), ps({}, clock, fifo, mem, 0) {}
+};
+
+std::string run(System& s, std::function<void(System&)> body) {
+  std::string error;
+  FunctionThread cpu("cpu", [&] {
+    try {
+      body(s);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    sc_core::sc_stop();
+  });
+  sc_core::sc_start(sc_core::sc_time(10, sc_core::SC_SEC), sc_core::SC_EXIT_ON_STARVATION);
+  return error;
+}
+
+}  // namespace
+
+TEST(AxisFifoIp, RoundTripCostsOneRegisterAccessAWord) {
+  IN_OWN_PROCESS({
+    System s;
+    std::vector<uint32_t> got;
+    uint64_t took = 0;
+    EXPECT_EQ(run(s, [&](System& s) {
+      s.driver.reset();
+      std::vector<uint32_t> packet(300);
+      for (uint32_t i = 0; i < 300; ++i) packet[i] = i * 0x01010101u;
+      const auto t0 = sc_core::sc_time_stamp();
+      s.driver.send(packet);
+      got = s.driver.receive();
+      took = static_cast<uint64_t>((sc_core::sc_time_stamp() - t0).value());
+      EXPECT_EQ(got, packet);
+    }), "");
+    EXPECT_EQ(got.size(), 300u);
+    // 300 TDFD writes + 300 RDFD reads at 150 ns, plus control accesses and the RDFO
+    // polls while the 300 beats cross the stream (3 us at 10 ns a beat: 20 polls).
+    EXPECT_GE(took, 600u * 150'000u);
+    EXPECT_LE(took, 650u * 150'000u);
+  });
+}
+
+TEST(AxisFifoIp, RegistersVacancyOccupancyAndInterrupts) {
+  IN_OWN_PROCESS({
+    System s;
+    EXPECT_EQ(run(s, [](System& s) {
+      auto& f = s.fifo;
+      EXPECT_EQ(f.mmio_read(TDFV), 512u);
+      for (uint32_t i = 0; i < 5; ++i) f.mmio_write(TDFD, i);
+      EXPECT_EQ(f.mmio_read(TDFV), 507u);
+      f.mmio_write(IER, TC | RC);
+      f.mmio_write(TLR, 20);
+      sc_core::wait(1, sc_core::SC_US);
+      EXPECT_EQ(f.mmio_read(ISR) & (TC | RC), TC | RC);
+      EXPECT_TRUE(f.interrupt());
+      EXPECT_EQ(f.mmio_read(RDFO), 5u);
+      EXPECT_EQ(f.mmio_read(RLR), 20u);
+      for (uint32_t i = 0; i < 5; ++i) EXPECT_EQ(f.mmio_read(RDFD), i);
+      EXPECT_EQ(f.mmio_read(RDFO), 0u);
+      f.mmio_write(ISR, 0);  // 0 clears nothing
+      EXPECT_EQ(f.mmio_read(ISR) & (TC | RC), TC | RC);
+      f.mmio_write(ISR, TC | RC);
+      EXPECT_EQ(f.mmio_read(ISR), 0u);
+      EXPECT_FALSE(f.interrupt());
+    }), "");
+  });
+}
+
+TEST(AxisFifoIp, ErrorBitsAndResets) {
+  IN_OWN_PROCESS({
+    System s;
+    EXPECT_EQ(run(s, [](System& s) {
+      auto& f = s.fifo;
+      f.mmio_read(RDFD);
+      EXPECT_TRUE(f.mmio_read(ISR) & RPUE);   // nothing to read
+      f.mmio_read(RLR);
+      EXPECT_TRUE(f.mmio_read(ISR) & RPURE);  // no packet
+      f.mmio_write(TDFD, 1);
+      f.mmio_write(TLR, 8);                   // 8 bytes asked, 4 there
+      EXPECT_TRUE(f.mmio_read(ISR) & TSE);
+      for (uint32_t i = 0; i < 600; ++i) f.mmio_write(TDFD, i);
+      EXPECT_TRUE(f.mmio_read(ISR) & TPOE);   // past the 512-word FIFO
+      EXPECT_EQ(f.mmio_read(TDFV), 0u);
+      f.mmio_write(TDFR, 0x12);               // not the key: nothing
+      EXPECT_EQ(f.mmio_read(TDFV), 0u);
+      f.mmio_write(TDFR, RESET_KEY);
+      EXPECT_EQ(f.mmio_read(TDFV), 512u);
+      EXPECT_TRUE(f.mmio_read(ISR) & TRC);
+      f.mmio_write(SRR, RESET_KEY);
+      EXPECT_TRUE(f.mmio_read(ISR) & RRC);
+    }), "");
+  });
+}
+
+TEST(AxisFifoIp, OversizePacketIsRefusedByTheDriver) {
+  IN_OWN_PROCESS({
+    System s;
+    EXPECT_EQ(run(s, [](System& s) { s.driver.send(std::vector<uint32_t>(1000)); }),
+              "AXI4-Stream FIFO: a 1000-word packet does not fit the transmit FIFO");
+  });
+}
+
+TEST(AxisFifoIp, StreamWithoutTlastIsAStall) {
+  IN_OWN_PROCESS({
+    AxisFifo to_pl("to_pl", 16), from_pl("from_pl", 16);
+    sc_core::sc_event moved;
+    Memory mem(0, 4096);
+    CpuCost cost{CpuParams{}};
+    CpuClock clock(cost);
+    AxisFifoIp fifo("fifo", {}, to_pl, from_pl, moved, moved);
+    SimulatedPsMmio ps({}, clock, fifo, mem, 0);
+    sw::StreamFifo driver(ps, ps);
+    FunctionThread kernel("kernel", [&] {
+      for (uint32_t i = 0; i < 8; ++i) {
+        from_pl.push({i, false, 0});
+        moved.notify(sc_core::SC_ZERO_TIME);
+        sc_core::wait(10, sc_core::SC_NS);
+      }
+    });
+    std::string error;
+    FunctionThread cpu("cpu", [&] {
+      try {
+        driver.receive();
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    });
+    sc_core::sc_start(sc_core::sc_time(10, sc_core::SC_SEC), sc_core::SC_EXIT_ON_STARVATION);
+    EXPECT_NE(error.find("8 words of a packet without TLAST yet"), std::string::npos) << error;
+  });
+}
