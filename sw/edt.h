@@ -1,0 +1,39 @@
+// The Euclidean distance transform of a binary occupancy grid, the bottleneck of the NUS
+// document's scan-to-map SLAM (its sections 9.6 and 10), in three forms that give the
+// same map: each cell's distance, in cells, to the nearest occupied cell, clamped at
+// max_dist.
+//  - naive (9.6.1): for every free cell, every occupied cell of the grid;
+//  - bounded (9.6.2, "euclidean_distance_transform2"): only the (2*max_dist+1)^2 window
+//    around the cell, taking a square root only when a nearer cell turns up. (The
+//    document's extracted pseudocode loops over the whole grid; at its measured 0.2279 s
+//    a 400 x 400 scan that cannot be, while the window fits.)
+//  - exact (Meijster, Roerdink and Hesselink 2000): two linear passes, integer-exact.
+// Each counts what it executes, for the platforms' CPU cost models.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "sw/ops.h"
+
+namespace sw {
+
+struct BinaryGrid {
+  int32_t width = 0, height = 0;
+  std::vector<uint8_t> cells;  // row-major, 1 = occupied
+  uint8_t at(int32_t x, int32_t y) const { return cells[size_t(y) * size_t(width) + size_t(x)]; }
+};
+
+struct DistanceMap {
+  int32_t width = 0, height = 0;
+  std::vector<float> cells;
+  bool operator==(const DistanceMap& o) const {
+    return width == o.width && height == o.height && cells == o.cells;
+  }
+};
+
+DistanceMap edt_naive(const BinaryGrid& g, float max_dist, OpCounter* ops = nullptr);
+DistanceMap edt_bounded(const BinaryGrid& g, int32_t max_dist, OpCounter* ops = nullptr);
+DistanceMap edt_exact(const BinaryGrid& g, float max_dist, OpCounter* ops = nullptr);
+
+}  // namespace sw

@@ -1,0 +1,59 @@
+// The three EDT forms give the same distance map, clamped at max_dist, on the document's
+// 10 x 10 map size and on larger random and structured grids; and their counts grow as
+// their loops do.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "sw/edt.h"
+
+namespace {
+
+sw::BinaryGrid random_grid(int32_t w, int32_t h, double density, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::bernoulli_distribution occ(density);
+  sw::BinaryGrid g{w, h, std::vector<uint8_t>(size_t(w) * size_t(h))};
+  for (auto& c : g.cells) c = occ(rng);
+  return g;
+}
+
+}  // namespace
+
+TEST(Edt, ThreeFormsAgreeOnRandomGrids) {
+  for (auto [w, h, density, seed] : std::vector<std::tuple<int, int, double, int>>{
+           {10, 10, 0.1, 1}, {10, 10, 0.02, 2}, {37, 23, 0.01, 3}, {64, 64, 0.003, 4}, {60, 45, 0.3, 5}}) {
+    const auto g = random_grid(w, h, density, uint64_t(seed));
+    const auto naive = sw::edt_naive(g, 10.0f), bounded = sw::edt_bounded(g, 10), exact = sw::edt_exact(g, 10.0f);
+    EXPECT_EQ(naive, bounded) << w << "x" << h << " density " << density;
+    EXPECT_EQ(naive, exact) << w << "x" << h << " density " << density;
+  }
+}
+
+TEST(Edt, EdgeCases) {
+  sw::BinaryGrid none{12, 9, std::vector<uint8_t>(12 * 9, 0)};
+  for (const auto& d : {sw::edt_naive(none, 10.0f), sw::edt_bounded(none, 10), sw::edt_exact(none, 10.0f)})
+    for (float v : d.cells) EXPECT_EQ(v, 10.0f);  // nothing occupied: everything at max_dist
+  sw::BinaryGrid all{5, 5, std::vector<uint8_t>(25, 1)};
+  for (float v : sw::edt_exact(all, 10.0f).cells) EXPECT_EQ(v, 0.0f);
+  // One occupied corner of a 30 x 30 grid: distances, and the clamp at exactly 10.
+  sw::BinaryGrid corner{30, 30, std::vector<uint8_t>(900, 0)};
+  corner.cells[0] = 1;
+  const auto d = sw::edt_exact(corner, 10.0f);
+  EXPECT_EQ(d.cells[3 * 30 + 4], 5.0f);
+  EXPECT_EQ(d.cells[10], 10.0f);            // (10, 0): exactly max_dist
+  EXPECT_EQ(d.cells[29 * 30 + 29], 10.0f);  // far: clamped
+  EXPECT_EQ(sw::edt_bounded(corner, 10), d);
+  EXPECT_EQ(sw::edt_naive(corner, 10.0f), d);
+}
+
+TEST(Edt, CountsFollowTheLoops) {
+  const auto g = random_grid(40, 30, 0.05, 9);
+  size_t free_cells = 0;
+  for (auto c : g.cells) free_cells += c == 0;
+  sw::OpCounter naive, exact;
+  sw::edt_naive(g, 10.0f, &naive);
+  sw::edt_exact(g, 10.0f, &exact);
+  // naive: every free cell looks at all 1200 cells (6 integer ops each, plus 2 a cell).
+  EXPECT_EQ(naive.ops.int_alu, 2u * 1200u + 6u * free_cells * 1200u);
+  EXPECT_EQ(exact.ops.int_alu, 8u * 1200u);
+}
