@@ -28,10 +28,10 @@ pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
 include_directories(${CMAKE_SOURCE_DIR})
 
 # --- hls/: golden kernel models -------------------------------------------------------
-add_library(cosim_hls STATIC hls/kernels.cpp)
+add_library(cosim_hls STATIC hls/kernels.cpp hls/edt.cpp)
 
 # --- rtl/: one Verilator build per kernel configuration --------------------------------
-foreach(kernel og pf bs)
+foreach(kernel og pf bs edt)
   add_library(vk_${kernel} STATIC)
   verilate(vk_${kernel}
     SOURCES rtl/${kernel}_kernel.sv
@@ -53,7 +53,7 @@ target_link_libraries(cosim_sw PUBLIC fmt::fmt)
 file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS models/*.cpp)
 add_library(cosim_models STATIC ${MODEL_SOURCES})
 target_link_libraries(cosim_models PUBLIC cosim_sw cosim_hls PkgConfig::SYSTEMC
-                      vk_og vk_pf vk_bs fmt::fmt)
+                      vk_og vk_pf vk_bs vk_edt fmt::fmt)
 
 # --- sim/: assembly from config, reports, the cosim CLI --------------------------------
 file(GLOB SIM_SOURCES CONFIGURE_DEPENDS sim/*.cpp)
@@ -88,7 +88,7 @@ target_link_libraries(bench_kernel_stepping PRIVATE cosim_sim)
 # suite leaves it out: run it with  ctest --test-dir build -L slow
 find_program(YOSYS yosys)
 if(YOSYS)
-  foreach(kernel og pf bs)
+  foreach(kernel og pf bs edt)
     set(read "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl ${CMAKE_SOURCE_DIR}/rtl/${kernel}_kernel.sv; hierarchy -check -top ${kernel}_kernel")
     add_test(NAME Rtl.ReadByYosys.${kernel} COMMAND ${YOSYS} -q -p "${read}")
     add_test(NAME Rtl.ElaboratesCleanlyInYosys.${kernel} COMMAND ${YOSYS} -q -p "${read}; proc; check -assert")

@@ -40,6 +40,8 @@ struct Schedule {
   int pf_config, pf_grid, pf_point_kept, pf_point_dropped, pf_point_out, pf_trailer;
   // box slicing
   int bs_config, bs_point, bs_row, bs_assign, bs_trailer;
+  // Euclidean distance transform (NUS document 9.6.2, bounded window)
+  int edt_config, edt_load, edt_row, edt_cell_occupied, edt_cell_free, edt_window_row, edt_window_cell;
 };
 
 constexpr Schedule derive(const OperatorLatency& L) {
@@ -75,6 +77,18 @@ constexpr Schedule derive(const OperatorLatency& L) {
   s.bs_row = L.imul + L.loop;          // row base = yid * boxes_per_row
   s.bs_assign = 4 * io + L.loop;       // x, y, z, box id
   s.bs_trailer = io;
+
+  s.edt_config = 2 * io;                       // width, height
+  s.edt_load = io + L.loop;                    // read a cell and store it in the same state
+  s.edt_row = L.loop;
+  // The cell's own bit (BRAM read), then: occupied -> write 0.0, loop;
+  s.edt_cell_occupied = L.bram_read + io + L.loop;
+  // free -> the window, then the distance from a ROM of square roots, write, loop.
+  s.edt_cell_free = L.bram_read + L.bram_read + io + L.loop;
+  s.edt_window_row = L.loop;
+  // A window cell: its bit (BRAM read) while dx*dx and dy*dy multiply, then the compare
+  // and select chained behind them; and the loop.
+  s.edt_window_cell = std::max(L.bram_read, L.imul) + L.loop;
   return s;
 }
 

@@ -6,6 +6,7 @@
 #include <verilated_fst_c.h>
 
 #include "Vbs_kernel.h"
+#include "Vedt_kernel.h"
 #include "Vog_kernel.h"
 #include "Vpf_kernel.h"
 
@@ -171,6 +172,10 @@ std::unique_ptr<StreamKernel> make_kernel(const std::string& name) {
     return std::make_unique<VerilatedKernel<Vbs_kernel>>(
         "bs", std::vector<Pins (*)(Vbs_kernel&)>{COSIM_SLAVE(Vbs_kernel, s_axis)},
         COSIM_MASTER(Vbs_kernel, m_axis));
+  if (name == "edt")
+    return std::make_unique<VerilatedKernel<Vedt_kernel>>(
+        "edt", std::vector<Pins (*)(Vedt_kernel&)>{COSIM_SLAVE(Vedt_kernel, s_axis)},
+        COSIM_MASTER(Vedt_kernel, m_axis));
   throw std::invalid_argument("no kernel named " + name);
 }
 

@@ -41,7 +41,7 @@ class StreamKernel {
   virtual void trace_to(const std::string& fst_path, uint64_t max_cycles) = 0;
 };
 
-// Kernel names: "og", "pf", "bs".
+// Kernel names: "og", "pf", "bs" (segmentation), "edt" (distance transform).
 std::unique_ptr<StreamKernel> make_kernel(const std::string& name);
 
 }  // namespace models

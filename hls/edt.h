@@ -1,0 +1,19 @@
+// The NUS document's EDT accelerator (its sections 9.6.2 and 15.3) as an HLS-style kernel:
+// the occupancy grid streams in (width, height, then one 0/1 word a cell), the distance
+// map streams out (one float a cell, TLAST on the last), each cell's distance to the
+// nearest occupied cell within the bounded window, clamped at kEdtMaxDist. Built under
+// default directives (no pipelining, unrolling or partitioning); the Table 7 directives
+// are not yet modelled. The square root needs no float unit: inside the window only
+// squared distances below kEdtMaxDist^2 can beat the clamp, and a ROM of their square
+// roots gives exactly what the software's sqrtf does.
+#pragma once
+#include "hls/kernels.h"
+
+namespace hls {
+
+constexpr int kEdtMaxSide = 512;  // the grid array: 512 x 512 bits, address y*512 + x
+constexpr int kEdtMaxDist = 10;   // the document's maxDist
+
+KernelRun edt(axis& in, axis& out);
+
+}  // namespace hls

@@ -1,0 +1,75 @@
+// The EDT accelerator: its RTL gives the HLS-style golden model's beats, bit for bit, in
+// the golden model's cycles, on the document's 10 x 10 map and on larger ones; and the
+// golden model's distance map is the software's bounded EDT.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "hls/edt.h"
+#include "sw/edt.h"
+#include "tests/kernel_harness.h"
+
+using namespace testing_support;
+
+namespace {
+
+sw::BinaryGrid random_grid(int32_t w, int32_t h, double density, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::bernoulli_distribution occ(density);
+  sw::BinaryGrid g{w, h, std::vector<uint8_t>(size_t(w) * size_t(h))};
+  for (auto& c : g.cells) c = occ(rng);
+  return g;
+}
+
+std::vector<uint32_t> edt_input(const sw::BinaryGrid& g) {
+  std::vector<uint32_t> w{uint32_t(g.width), uint32_t(g.height)};
+  for (auto c : g.cells) w.push_back(c);
+  return w;
+}
+
+void check(const sw::BinaryGrid& g, int stall = 0) {
+  hls::axis in, out;
+  for (auto b : words(edt_input(g))) in.write(b);
+  const auto golden = hls::edt(in, out);
+  const auto beats = out.drain();
+  ASSERT_EQ(beats.size(), g.cells.size());
+  // The golden model computes the software's bounded EDT.
+  const auto sw_map = sw::edt_bounded(g, hls::kEdtMaxDist);
+  for (size_t k = 0; k < beats.size(); ++k) ASSERT_EQ(beats[k].data, fbits(sw_map.cells[k])) << "cell " << k;
+  EXPECT_TRUE(beats.back().last);
+  const auto rtl = run_rtl("edt", {words(edt_input(g))}, stall, 3);
+  ASSERT_EQ(rtl.out.size(), beats.size());
+  for (size_t k = 0; k < beats.size(); ++k) {
+    ASSERT_EQ(rtl.out[k].data, beats[k].data) << "cell " << k;
+    ASSERT_EQ(rtl.out[k].last, beats[k].last) << "cell " << k;
+  }
+  if (stall == 0) EXPECT_EQ(rtl.cycles, golden.cycles);
+  else EXPECT_GE(rtl.cycles, golden.cycles);
+}
+
+}  // namespace
+
+TEST(EdtKernel, DocumentsTenByTenMap) {
+  check(random_grid(10, 10, 0.1, 1));
+  check(random_grid(10, 10, 0.0, 2));  // nothing occupied: all at max_dist
+  check(random_grid(10, 10, 1.0, 3));  // everything occupied
+}
+
+TEST(EdtKernel, LargerMapsAndWindowClipping) {
+  check(random_grid(64, 48, 0.01, 4));
+  check(random_grid(100, 100, 0.004, 5));
+  check(random_grid(1, 37, 0.1, 6));
+}
+
+TEST(EdtKernel, RandomStallsOnBothSides) { check(random_grid(30, 20, 0.02, 7), 30); }
+
+TEST(EdtKernel, CyclesOnTheTenByTenMap) {
+  // Free cells of a 10 x 10 map with one occupied cell each search the whole (clipped)
+  // map: 4 + 10 rows + 2 x 100 cells = 214 cycles; the occupied one takes 3.
+  sw::BinaryGrid g{10, 10, std::vector<uint8_t>(100, 0)};
+  g.cells[55] = 1;
+  hls::axis in, out;
+  for (auto b : words(edt_input(g))) in.write(b);
+  const auto run = hls::edt(in, out);
+  EXPECT_EQ(run.cycles, 2u + 100u * 2u + 10u * 1u + 99u * 214u + 3u);
+}
