@@ -85,6 +85,8 @@ ScanLog read_carmen(const std::string& path) {
     };
     s.has_pose = true;
     s.pose = {num(size_t(n) + 1), num(size_t(n) + 2), num(size_t(n) + 3)};
+    s.has_odometry = true;
+    s.odometry = {num(size_t(n) + 4), num(size_t(n) + 5), num(size_t(n) + 6)};
     s.timestamp = num(size_t(n) + 7);
     log.scans.push_back(std::move(s));
   }

@@ -27,6 +27,8 @@ struct Scan {
   std::vector<float> ranges;  // m, one a beam
   bool has_pose = false;
   Pose2 pose;                 // the log's reference pose, where it has one
+  bool has_odometry = false;
+  Pose2 odometry;             // the robot's odometry, where the log has it
   double timestamp = 0;       // s
 };
 

@@ -1,0 +1,87 @@
+// Scan-to-map 2D SLAM as the NUS document describes it (its section 9), following the
+// public MATLAB LaserSLAM code its simulation is based on (SetLidarParameters, ReadAScan,
+// Transform, ExtractLocalMap, OccuGrid, FastMatch, AddAKeyScan): a constant-velocity
+// guess, hill-climbing scan matching on the distance map of a coarse then a fine local
+// occupancy grid with the resolution halved when nothing improves, and key scans that
+// add new structure to the map. The distance transform is one of the three of sw/edt.h.
+//
+// Two departures from the MATLAB code, both for real logs: where a scan carries odometry
+// the motion prior is the odometry increment (a subsampled log moves a metre between
+// scans, past any constant-velocity guess); and a match is rejected when it lands more
+// than max_jump from that prior (MATLAB compares with the last key pose, which normal
+// motion between sparse scans already exceeds).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "sw/edt.h"
+#include "sw/ops.h"
+#include "sw/scans.h"
+
+namespace sw {
+
+enum class EdtKind { naive, bounded, exact };
+
+struct SlamParams {
+  double usable_range = 24;        // m (ReadAScan's cut)
+  double border = 1.0;             // m around the scan for the local map
+  double pixel = 0.2;              // m, coarse grid; the fine grid is pixel / 2
+  double update_distance = 0.1;    // m, a key scan after this much movement...
+  double update_angle = 0.0872665; // rad (5 degrees) ...or this much rotation
+  double match_t = 0.05;           // m, initial translation step (document: r = 0.05)
+  double match_r = 0.00872665;     // rad (0.5 degree), initial rotation step
+  int max_iter = 50, max_depth = 3;
+  float max_dist = 10;             // EDT clamp, cells
+  double max_jump = 0.5;           // m: a match this far from the motion prior is rejected
+  EdtKind edt = EdtKind::bounded;
+};
+
+struct Point2 {
+  double x, y;
+};
+
+struct LocalGrid {
+  BinaryGrid occupied;
+  DistanceMap metric;
+  double min_x = 0, min_y = 0, pixel = 0;
+};
+
+// What one SLAM step executed, by function, for the profile (the document's Figure 9).
+struct SlamProfile {
+  OpMix read_scan, extract_local_map, occupancy_grid, edt, scan_match, map_update;
+  uint64_t edt_calls = 0, edt_cells = 0;
+};
+
+class Slam {
+ public:
+  Slam(const LidarGeometry& geometry, SlamParams p = {});
+  // Processes one scan; returns the pose estimate after it.
+  Pose2 step(const Scan& scan);
+  const std::vector<Pose2>& trajectory() const { return path_; }
+  const std::vector<Point2>& map_points() const { return map_; }
+  const SlamProfile& profile() const { return profile_; }
+  // The last local grids built (for inspection and the accelerator's input size).
+  const LocalGrid& fine_grid() const { return fine_; }
+
+  // The steps, exposed for tests.
+  std::vector<Point2> read_scan(const Scan& s);
+  LocalGrid occupancy_grid(const std::vector<Point2>& pts, double pixel);
+  Pose2 fast_match(const LocalGrid& g, const std::vector<Point2>& scan, Pose2 pose, double t, double r,
+                   std::vector<float>* best_hits);
+
+ private:
+  LidarGeometry geometry_;
+  SlamParams p_;
+  std::vector<Point2> map_;
+  std::vector<Pose2> path_;
+  Pose2 pose_{}, last_key_{}, last_odometry_{};
+  bool have_map_ = false, mini_updated_ = false;
+  LocalGrid coarse_, fine_;
+  SlamProfile profile_;
+};
+
+double wrap_angle(double a);
+// Absolute trajectory error: RMSE of positions after the best rigid 2D alignment.
+double ate_rmse(const std::vector<Pose2>& estimate, const std::vector<Pose2>& truth);
+
+}  // namespace sw
