@@ -78,6 +78,42 @@ DistanceMap edt_bounded(const BinaryGrid& g, int32_t max_dist, OpCounter* ops) {
   return d;
 }
 
+DistanceMap edt_bounded_counted(const BinaryGrid& g, int32_t max_dist, OpCounter* ops) {
+  DistanceMap d = empty_like(g);
+  std::vector<std::vector<int32_t>> occupied(size_t(g.height));
+  for (int32_t y = 0; y < g.height; ++y)
+    for (int32_t x = 0; x < g.width; ++x)
+      if (g.at(x, y)) occupied[size_t(y)].push_back(x);
+  uint64_t cells = 0, pairs = 0, roots = 0;
+  const float limit = float(max_dist);
+  for (int32_t y = 0; y < g.height; ++y)
+    for (int32_t x = 0; x < g.width; ++x) {
+      ++cells;
+      if (g.at(x, y)) continue;
+      float min_dist = limit;
+      const int32_t j0 = std::max(0, y - max_dist), j1 = std::min(g.height - 1, y + max_dist);
+      const int32_t i0 = std::max(0, x - max_dist), i1 = std::min(g.width - 1, x + max_dist);
+      pairs += uint64_t(j1 - j0 + 1) * uint64_t(i1 - i0 + 1);
+      for (int32_t j = j0; j <= j1; ++j) {
+        const auto& row = occupied[size_t(j)];
+        for (auto it = std::lower_bound(row.begin(), row.end(), i0); it != row.end() && *it <= i1; ++it) {
+          const int32_t dx = x - *it, dy = y - j, squared = dx * dx + dy * dy;
+          if (float(squared) < min_dist * min_dist) {
+            min_dist = std::sqrt(float(squared));
+            ++roots;
+          }
+        }
+      }
+      d.cells[size_t(y) * size_t(g.width) + size_t(x)] = min_dist;
+    }
+  if (ops) {
+    ops->add(kBoundedCell, cells);
+    ops->add(kBoundedPair, pairs);
+    ops->add(kBoundedSqrt, roots);
+  }
+  return d;
+}
+
 DistanceMap edt_exact(const BinaryGrid& g, float max_dist, OpCounter* ops) {
   const int64_t m = g.height, n = g.width, inf = m + n;
   std::vector<int64_t> col(size_t(m * n));

@@ -36,4 +36,12 @@ DistanceMap edt_naive(const BinaryGrid& g, float max_dist, OpCounter* ops = null
 DistanceMap edt_bounded(const BinaryGrid& g, int32_t max_dist, OpCounter* ops = nullptr);
 DistanceMap edt_exact(const BinaryGrid& g, float max_dist, OpCounter* ops = nullptr);
 
+// The bounded form's result and its exact counts, without its work: each window row
+// visits only its occupied cells (kept per row, in order), in the bounded form's raster
+// order, so the distances, the square roots taken and every count are the bounded
+// form's, while a sparse grid costs a few operations a cell instead of 441. The
+// co-simulation computes with this and charges the bounded form's counts; tests show the
+// two equal.
+DistanceMap edt_bounded_counted(const BinaryGrid& g, int32_t max_dist, OpCounter* ops);
+
 }  // namespace sw

@@ -70,6 +70,7 @@ LocalGrid Slam::occupancy_grid(const std::vector<Point2>& pts, double pixel) {
   switch (p_.edt) {
     case EdtKind::naive: g.metric = edt_naive(g.occupied, p_.max_dist, &edt_ops); break;
     case EdtKind::bounded: g.metric = edt_bounded(g.occupied, int32_t(p_.max_dist), &edt_ops); break;
+    case EdtKind::bounded_counted: g.metric = edt_bounded_counted(g.occupied, int32_t(p_.max_dist), &edt_ops); break;
     case EdtKind::exact: g.metric = edt_exact(g.occupied, p_.max_dist, &edt_ops); break;
   }
   profile_.edt += edt_ops.ops;

@@ -20,7 +20,8 @@
 
 namespace sw {
 
-enum class EdtKind { naive, bounded, exact };
+// bounded_counted: the bounded form's map and counts, computed fast (sw/edt.h).
+enum class EdtKind { naive, bounded, bounded_counted, exact };
 
 struct SlamParams {
   double usable_range = 24;        // m (ReadAScan's cut)

@@ -57,3 +57,15 @@ TEST(Edt, CountsFollowTheLoops) {
   EXPECT_EQ(naive.ops.int_alu, 2u * 1200u + 6u * free_cells * 1200u);
   EXPECT_EQ(exact.ops.int_alu, 8u * 1200u);
 }
+
+TEST(Edt, CountedFormEqualsTheBoundedFormsOutputAndCounts) {
+  for (auto [w, h, density, seed] : std::vector<std::tuple<int, int, double, int>>{
+           {10, 10, 0.1, 11}, {50, 40, 0.02, 12}, {80, 80, 0.005, 13}, {33, 70, 0.3, 14}, {20, 20, 0.0, 15}}) {
+    const auto g = random_grid(w, h, density, uint64_t(seed));
+    sw::OpCounter bounded, counted;
+    const auto a = sw::edt_bounded(g, 10, &bounded), b = sw::edt_bounded_counted(g, 10, &counted);
+    EXPECT_EQ(a, b) << w << "x" << h;
+    EXPECT_TRUE(bounded.ops == counted.ops) << w << "x" << h << ": fdiv (roots) " << bounded.ops.fdiv << " vs "
+                                            << counted.ops.fdiv;
+  }
+}
