@@ -63,3 +63,26 @@ CELLS:
 }
 
 }  // namespace hls
+
+namespace hls {
+
+uint64_t edt_cycles(const uint8_t* cells, int32_t w, int32_t h) {
+  const Schedule& S = kSchedule;
+  uint64_t cycles = uint64_t(S.edt_config) + uint64_t(S.edt_load) * uint64_t(w) * uint64_t(h) +
+                    uint64_t(S.edt_row) * uint64_t(h);
+  for (int32_t y = 0; y < h; ++y) {
+    const int32_t rows = std::min(h - 1, y + kEdtMaxDist) - std::max(0, y - kEdtMaxDist) + 1;
+    for (int32_t x = 0; x < w; ++x) {
+      if (cells[size_t(y) * size_t(w) + size_t(x)]) {
+        cycles += uint64_t(S.edt_cell_occupied);
+        continue;
+      }
+      const int32_t cols = std::min(w - 1, x + kEdtMaxDist) - std::max(0, x - kEdtMaxDist) + 1;
+      cycles += uint64_t(S.edt_cell_free) + uint64_t(S.edt_window_row) * uint64_t(rows) +
+                uint64_t(S.edt_window_cell) * uint64_t(rows) * uint64_t(cols);
+    }
+  }
+  return cycles;
+}
+
+}  // namespace hls

@@ -16,4 +16,9 @@ constexpr int kEdtMaxDist = 10;   // the document's maxDist
 
 KernelRun edt(axis& in, axis& out);
 
+// The cycles edt() takes on a grid, from its schedule alone, without computing the map:
+// what the co-simulation charges for a full-size grid (tests/edt_kernel_test.cpp shows
+// it equal to edt() and so, through the equivalence tests, to the RTL).
+uint64_t edt_cycles(const uint8_t* cells, int32_t width, int32_t height);
+
 }  // namespace hls

@@ -101,7 +101,9 @@ void AxiDma::run_mm2s() {
     uint64_t t = now_ps() + setup_ps_;
     for (uint32_t off = 0; off < n; off += 4) {
       while (out_.full()) {
+        ++blocked_;
         sc_core::wait(more_data_);
+        --blocked_;
         t = std::max(t, now_ps());
       }
       uint32_t word = 0;
@@ -128,7 +130,11 @@ void AxiDma::run_s2mm() {
     uint64_t t = now_ps() + setup_ps_;
     uint32_t error = 0;
     for (bool last = false; !last && !error;) {
-      while (in_.empty()) sc_core::wait(more_data_);
+      while (in_.empty()) {
+        ++blocked_;
+        sc_core::wait(more_data_);
+        --blocked_;
+      }
       const Beat b = in_.pop();
       data_moved_.notify(sc_core::SC_ZERO_TIME);
       t = std::max(t + beat_ps_, b.visible_ps);

@@ -65,6 +65,7 @@ class AxiDma : public sc_core::sc_module, public MmioDevice {
   uint32_t mmio_read(uint32_t offset) override { return read(offset); }
   void mmio_write(uint32_t offset, uint32_t value) override { write(offset, value); }
   uint64_t progress_signature() const override;
+  bool waiting_for_data() const override { return blocked_ != 0; }
   bool mm2s_interrupt() const;
   bool s2mm_interrupt() const;
   // What each channel is doing, for a fault's diagnosis.
@@ -100,6 +101,7 @@ class AxiDma : public sc_core::sc_module, public MmioDevice {
   Channel mm2s_{dma::MM2S_DMACR}, s2mm_{dma::S2MM_DMACR};
   sc_core::sc_event done_;
   uint64_t beat_ps_, setup_ps_;
+  int blocked_ = 0;  // channels waiting on a stream
 };
 
 }  // namespace models

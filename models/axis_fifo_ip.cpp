@@ -121,7 +121,9 @@ void AxisFifoIp::transmit() {
     uint64_t t = now_ps();
     for (uint32_t i = 0; i < words; ++i) {
       while (tx_out_.full()) {
+        ++blocked_;
         sc_core::wait(more_data_);
+        --blocked_;
         t = std::max(t, now_ps());
       }
       t += beat_ps_;
@@ -142,7 +144,11 @@ void AxisFifoIp::transmit() {
 
 void AxisFifoIp::receive() {
   for (;;) {
-    while (rx_in_.empty() || rx_words_stored() >= p_.rx_depth_words) sc_core::wait(more_data_);
+    while (rx_in_.empty() || rx_words_stored() >= p_.rx_depth_words) {
+      ++blocked_;
+      sc_core::wait(more_data_);
+      --blocked_;
+    }
     const Beat b = rx_in_.pop();
     data_moved_.notify(sc_core::SC_ZERO_TIME);
     if (b.visible_ps > now_ps()) sc_core::wait(sc_core::sc_time(double(b.visible_ps - now_ps()), sc_core::SC_PS));

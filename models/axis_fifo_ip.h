@@ -53,6 +53,7 @@ class AxisFifoIp : public sc_core::sc_module, public MmioDevice {
   uint32_t mmio_read(uint32_t offset) override;
   void mmio_write(uint32_t offset, uint32_t value) override;
   uint64_t progress_signature() const override;
+  bool waiting_for_data() const override { return blocked_ != 0; }
   std::string describe() const override;
   bool interrupt() const { return (regs_.read(pio::ISR) & regs_.read(pio::IER)) != 0; }
 
@@ -82,6 +83,7 @@ class AxisFifoIp : public sc_core::sc_module, public MmioDevice {
   Packet reading_;                 // the packet software is reading (after RLR)
   bool have_reading_ = false;
   uint64_t beat_ps_;
+  int blocked_ = 0;
 };
 
 }  // namespace models

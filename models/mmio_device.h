@@ -15,6 +15,9 @@ class MmioDevice {
   // Changes whenever the device does anything (a beat moved, a status bit changed): a
   // program polling a device whose signature stays put is waiting for nothing.
   virtual uint64_t progress_signature() const = 0;
+  // True while the device waits on a stream for data or space (not merely for a
+  // completion it has already scheduled): only then can an unchanging device be stuck.
+  virtual bool waiting_for_data() const = 0;
   virtual std::string describe() const = 0;
 };
 

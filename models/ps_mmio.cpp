@@ -20,7 +20,7 @@ uint32_t SimulatedPsMmio::read32(uint32_t offset) {
   const uint32_t v = device_.mmio_read(offset);
   // Anything the device did restarts the stall clock.
   const uint64_t signature = device_.progress_signature();
-  if (signature != seen_signature_) {
+  if (signature != seen_signature_ || !device_.waiting_for_data()) {
     seen_signature_ = signature;
     seen_since_ps_ = CpuClock::now_ps();
   } else if (CpuClock::now_ps() - seen_since_ps_ > CpuClock::to_ps(p_.stall_limit_s)) {

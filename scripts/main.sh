@@ -5,3 +5,4 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
 ./build/cosim reproduce --paper cabanes2019 --out results/cabanes2019
+./build/cosim reproduce --paper nus2024 --out results/nus2024

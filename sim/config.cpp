@@ -60,7 +60,10 @@ std::string Section::where(const YAML::Node& n) const {
 }
 
 void Section::fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
-  throw ConfigError(fmt::format("{}: {}: {}", where(at), dotted(key), what));
+  // Without a node of its own, the error stands at the key's value, else at this section.
+  YAML::Node n = at;
+  if (n.Mark().line < 0) n = node_[key].IsDefined() ? node_[key] : node_;
+  throw ConfigError(fmt::format("{}: {}: {}", where(n), dotted(key), what));
 }
 
 bool Section::has(const std::string& key) const {

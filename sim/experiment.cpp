@@ -66,14 +66,31 @@ Platform load_platform(const std::string& file) {
     ddr.finish();
     ps.finish();
   }
-  {
+  if (root.has("xillybus")) {
     Section x = root.section("xillybus");
+    p.has_xillybus = true;
     p.xillybus.bandwidth_bytes_per_s = x.param("bandwidth_mb_s", 0.001, 1e5).value * 1e6;
     p.xillybus.call_latency_s = x.param("call_latency_us", 0, 1e6).value * 1e-6;
     p.xillybus.copy_bytes_per_s = x.param("copy_mb_s", 0.001, 1e5).value * 1e6;
     p.xillybus.pl_fifo_words = static_cast<size_t>(x.integer("pl_fifo_words", 2, 1 << 20));
     p.xillybus.dma_buffer_bytes = static_cast<size_t>(x.integer("dma_buffer_bytes", 4, 1 << 30));
     x.finish();
+  }
+  if (root.has("axi_dma")) {
+    Section d = root.section("axi_dma");
+    p.has_axi_dma = true;
+    p.axi_dma.length_bits = static_cast<int>(d.param("length_bits", 8, 26).value);
+    p.axi_dma.stream_clock_hz = d.param("stream_clock_mhz", 1, 1000).value * 1e6;
+    p.axi_dma.memory_bytes_per_s = d.param("memory_mb_s", 1, 1e6).value * 1e6;
+    p.axi_dma.setup_s = d.param("setup_us", 0, 1e6).value * 1e-6;
+    d.finish();
+  }
+  if (root.has("ps_mmio")) {
+    Section m = root.section("ps_mmio");
+    p.ps_mmio.register_access_s = m.param("register_access_ns", 0, 1e6).value * 1e-9;
+    p.ps_mmio.cache_line_bytes = static_cast<size_t>(m.integer("cache_line_bytes", 16, 512));
+    p.ps_mmio.cache_op_per_line_s = m.param("cache_op_per_line_ns", 0, 1e6).value * 1e-9;
+    m.finish();
   }
   root.finish();
   return p;
@@ -135,6 +152,8 @@ Experiment load_experiment(const std::string& file) {
     k.choice("pipeline", {"off"}, "off");  // the paper's default directives
     k.finish();
     e.platform = load_platform(plat_path.string());
+    if (!e.platform.has_xillybus)
+      root.fail(YAML::Node(), "platform", fmt::format("{} has no xillybus section", plat_path.string()));
     if (std::abs(1e9 / clock_ns - e.platform.pl_clock_hz) > 1)
       root.fail(YAML::Node(), "kernels.clock_period_ns",
                 fmt::format("{} ns does not match the platform's PL clock of {} MHz", clock_ns,

@@ -2,12 +2,15 @@
 // kernels, mapping, integration), the all-software baseline charged by the A9 cost
 // model, and the co-simulation of the accelerated system.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "models/cpu_cost.h"
+#include "models/axi_dma.h"
+#include "models/ps_mmio.h"
 #include "models/xillybus.h"
 #include "sim/config.h"
 #include "sw/pointcloud.h"
@@ -24,7 +27,10 @@ struct Platform {
   std::string name, file;
   double pl_clock_hz = 100e6;
   models::CpuParams cpu;
+  bool has_xillybus = false, has_axi_dma = false;
   models::XillybusParams xillybus;
+  models::AxiDmaParams axi_dma;
+  models::PsMmioParams ps_mmio;
   nlohmann::json device;  // PL resources available
   std::vector<Param> params;
 };
@@ -68,4 +74,6 @@ namespace sim {
 // design per process, and the caller never elaborates one itself. Errors come back as
 // the exception the run raised (InputError, SimulationFault, or runtime_error).
 std::vector<RunResult> run_isolated(const std::vector<Experiment>& experiments, const RunOptions& o);
+// Runs each function in its own forked process, all at once, and returns what each gave.
+std::vector<nlohmann::json> in_children(const std::vector<std::function<nlohmann::json()>>& jobs);
 }  // namespace sim

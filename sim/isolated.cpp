@@ -9,37 +9,30 @@
 namespace sim {
 using nlohmann::json;
 
-namespace {
 
-json run_to_json(const Experiment& e, const RunOptions& o) {
-  try {
-    const RunResult r = run_experiment(e, o);
-    return {{"summary", r.summary}, {"host", r.host}};
-  } catch (const sw::InputError& x) {
-    return {{"input_error", x.what()}};
-  } catch (const SimulationFault& x) {
-    return {{"fault", x.what()}};
-  } catch (const std::exception& x) {
-    return {{"error", x.what()}};
-  }
-}
-
-}  // namespace
-
-std::vector<RunResult> run_isolated(const std::vector<Experiment>& experiments, const RunOptions& o) {
+std::vector<json> in_children(const std::vector<std::function<json()>>& jobs) {
   struct Child {
     pid_t pid;
     int fd;
   };
   std::vector<Child> children;
-  for (const Experiment& e : experiments) {
+  for (const auto& job : jobs) {
     int p[2];
     if (::pipe(p) != 0) throw std::runtime_error("pipe failed");
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error("fork failed");
     if (pid == 0) {
       ::close(p[0]);
-      const std::string out = run_to_json(e, o).dump();
+      std::string out;
+      try {
+        out = job().dump();
+      } catch (const sw::InputError& x) {
+        out = json{{"input_error", x.what()}}.dump();
+      } catch (const SimulationFault& x) {
+        out = json{{"fault", x.what()}}.dump();
+      } catch (const std::exception& x) {
+        out = json{{"error", x.what()}}.dump();
+      }
       size_t done = 0;
       while (done < out.size()) {
         const ssize_t n = ::write(p[1], out.data() + done, out.size() - done);
@@ -63,11 +56,23 @@ std::vector<RunResult> run_isolated(const std::vector<Experiment>& experiments, 
     ::waitpid(c.pid, &status, 0);
     answers.push_back(text.empty() ? json{{"error", "a simulation process died"}} : json::parse(text));
   }
-  std::vector<RunResult> results;
   for (const json& a : answers) {
     if (a.contains("input_error")) throw sw::InputError(a["input_error"].get<std::string>());
     if (a.contains("fault")) throw SimulationFault(a["fault"].get<std::string>());
     if (a.contains("error")) throw std::runtime_error(a["error"].get<std::string>());
+  }
+  return answers;
+}
+
+std::vector<RunResult> run_isolated(const std::vector<Experiment>& experiments, const RunOptions& o) {
+  std::vector<std::function<json()>> jobs;
+  for (const Experiment& e : experiments)
+    jobs.push_back([&e, &o] {
+      const RunResult r = run_experiment(e, o);
+      return json{{"summary", r.summary}, {"host", r.host}};
+    });
+  std::vector<RunResult> results;
+  for (const json& a : in_children(jobs)) {
     results.push_back({a["summary"], a["host"]});
   }
   return results;

@@ -28,7 +28,7 @@ int sc_main(int argc, char** argv) {
   run->add_option("--trace", trace, "write the kernels' waves (FST, first 2M cycles) to FILE.KERNEL.fst");
   auto* rep = app.add_subcommand("reproduce", "reproduce a paper's published figures");
   rep->add_option("--out", out, "output directory (figures.json, REPRODUCTION.md)")->required();
-  rep->add_option("--paper", paper, "cabanes2019");
+  rep->add_option("--paper", paper, "cabanes2019 (ZedBoard segmentation) or nus2024 (SLAM on the KV260)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -40,7 +40,10 @@ int sc_main(int argc, char** argv) {
   opts.trace_path = trace;
   opts.progress = ::isatty(2);
   try {
-    if (*run) {
+    if (*run && sim::is_slam_experiment(config)) {
+      const sim::SlamExperiment e = sim::load_slam_experiment(config);
+      sim::write_slam_run(out, e, sim::run_slam_experiment(e, opts));
+    } else if (*run) {
       const sim::Experiment e = sim::load_experiment(config);
       sim::write_run(out, e, sim::run_experiment(e, opts));
     } else {

@@ -114,9 +114,77 @@ std::vector<Published> load_published(const std::string& file) {
   return out;
 }
 
+namespace {
+
+// figures.json and the table of REPRODUCTION.md: each published figure the run computed,
+// beside it, with its error and whether a parameter was fitted to it.
+std::string figures_table(const std::vector<Published>& published, const json& f,
+                          const std::set<std::string>& calibrated, json& figures) {
+  std::string md = "| figure | published | simulated | unit | error | basis | source |\n|---|---:|---:|---|---:|---|---|\n";
+  for (const auto& p : published) {
+    const std::string key = p.id.substr(3);  // "p1." / "p2."
+    if (!f.contains(key)) continue;
+    const double sim = f[key].get<double>();
+    const double err = (sim / p.value - 1) * 100;
+    const std::string basis = calibrated.count(p.id) ? "calibrated" : "predicted";
+    figures.push_back({{"id", p.id}, {"published", p.value}, {"simulated", sim}, {"unit", p.unit},
+                       {"error_pct", std::round(err * 100) / 100}, {"basis", basis}});
+    md += fmt::format("| {} | {} | {:.4g} | {} | {:+.1f} % | {} | {} |\n", p.id, p.value, sim, p.unit, err, basis, p.source);
+  }
+  return md;
+}
+
+void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
+  const fs::path src = COSIM_SOURCE_DIR;
+  const auto published = load_published((src / "configs/published/nus2024.yaml").string());
+  const SlamExperiment e = load_slam_experiment((src / "configs/experiments/nus2024.yaml").string());
+  const RunResult r = run_slam_experiment(e, o);
+  std::set<std::string> calibrated;
+  for (const auto* p : {&e.desktop, &e.kria})
+    for (const auto& q : p->params)
+      if (!q.calibrated.empty()) calibrated.insert(q.calibrated);
+  json figures = json::array();
+  std::string md = "# Reproduction of the NUS document (Lynthia and Jain, 2023/24): SLAM on the desktop and the KV260\n\n";
+  md += "Every simulated value comes from the models: the platforms' cost models charging what the SLAM executed, "
+        "the AXI DMA model, and the EDT IP's schedule (verified against its RTL). Config: "
+        "`configs/experiments/nus2024.yaml`.\n\n";
+  md += figures_table(published, r.summary["figures"], calibrated, figures);
+  const json& a = r.summary["accelerator"];
+  md += fmt::format("\nBeyond the document's method: the EDT IP on the maps the SLAM really builds takes {:.4f} s a grid "
+                    "(against the {:.6f} s of the {}-cell-side map), and the 1000-scan total with it is {:.1f} s, not {:.1f} s. "
+                    "See `nus2024/report.md`.\n",
+                    a["edt_latency_mean_per_grid_s"].get<double>(), a["edt_latency_small_map_s"].get<double>(),
+                    e.hls_map_side, a["total_full_size_s"].get<double>(), a["total_document_method_s"].get<double>());
+  md += "\nCalibrated parameters (fitted to the figure named, and only to it):\n\n";
+  for (const auto& c : r.summary["calibrated_parameters"])
+    md += fmt::format("- {}: `{}` = {} fitted to `{}`: {}\n", c["platform"].get<std::string>(), c["parameter"].get<std::string>(),
+                      c["value"].get<double>(), c["figure"].get<std::string>(), c["note"].get<std::string>());
+  StagedDir d(dir);
+  write_text(d.path() / "figures.json", figures.dump(2) + "\n");
+  write_text(d.path() / "REPRODUCTION.md", md);
+  const fs::path run = d.path() / "nus2024";
+  fs::create_directories(run);
+  write_text(run / "summary.json", r.summary.dump(2) + "\n");
+  write_text(run / "host.json", r.host.dump(2) + "\n");
+  write_text(run / "report.md", slam_report(e, r.summary));
+  d.commit();
+}
+
+}  // namespace
+
+void write_slam_run(const std::string& dir, const SlamExperiment& e, const RunResult& r) {
+  StagedDir d(dir);
+  write_text(d.path() / "summary.json", r.summary.dump(2) + "\n");
+  write_text(d.path() / "host.json", r.host.dump(2) + "\n");
+  write_text(d.path() / "report.md", slam_report(e, r.summary));
+  d.commit();
+}
+
 void reproduce(const std::string& paper, const std::string& dir, const RunOptions& o) {
+  if (paper == "nus2024") return reproduce_nus2024(dir, o);
   if (paper != "cabanes2019")
-    throw ConfigError(fmt::format("--paper {}: no such paper (did you mean 'cabanes2019'?)", paper));
+    throw ConfigError(fmt::format("--paper {}: no such paper (did you mean '{}'?)", paper,
+                                  closest(paper, {"cabanes2019", "nus2024"})));
   const fs::path src = COSIM_SOURCE_DIR;
   const auto published = load_published((src / "configs/published/cabanes2019.yaml").string());
   const Experiment e = load_experiment((src / "configs/experiments/cabanes2019.yaml").string());
@@ -146,18 +214,7 @@ void reproduce(const std::string& paper, const std::string& dir, const RunOption
                     "software, the Verilated kernels inside the SystemC ZedBoard for the hardware. "
                     "Config: `configs/experiments/{}`; platform: `configs/platforms/{}`.\n\n",
                     fs::path(e.file).filename().string(), fs::path(e.platform.file).filename().string());
-  md += "| figure | published | simulated | unit | error | basis | source |\n|---|---:|---:|---|---:|---|---|\n";
-  for (const auto& p : published) {
-    const std::string key = p.id.substr(3);  // "p1."
-    if (!f.contains(key)) continue;
-    const double sim = f[key].get<double>();
-    const double err = (sim / p.value - 1) * 100;
-    const std::string basis = calibrated.count(p.id) ? "calibrated" : "predicted";
-    figures.push_back({{"id", p.id}, {"published", p.value}, {"simulated", sim}, {"unit", p.unit},
-                       {"error_pct", std::round(err * 100) / 100}, {"basis", basis}});
-    md += fmt::format("| {} | {} | {:.1f} | {} | {:+.1f} % | {} | {} |\n", p.id, p.value, sim, p.unit,
-                      err, basis, p.source);
-  }
+  md += figures_table(published, f, calibrated, figures);
   md += "\n## Sensitivity to what the paper leaves open\n\n"
         "The same models and calibration, with one reading changed (not part of figures.json):\n\n"
         "| figure | published | this reproduction |";

@@ -7,10 +7,12 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/experiment.h"
+#include "sim/nus2024.h"
 
 namespace sim {
 
 void write_run(const std::string& dir, const Experiment& e, const RunResult& r);
+void write_slam_run(const std::string& dir, const SlamExperiment& e, const RunResult& r);
 
 // Published figures the project compares against (configs/published/PAPER.yaml).
 struct Published {

@@ -66,6 +66,7 @@ LocalGrid Slam::occupancy_grid(const std::vector<Point2>& pts, double pixel) {
   }
   profile_.occupancy_grid += kGridPoint * pts.size();
   profile_.occupancy_grid += kGridCell * (uint64_t(w) * uint64_t(h));
+  if (on_grid_) on_grid_(g.occupied, pixel);
   OpCounter edt_ops;
   switch (p_.edt) {
     case EdtKind::naive: g.metric = edt_naive(g.occupied, p_.max_dist, &edt_ops); break;

@@ -12,6 +12,7 @@
 // motion between sparse scans already exceeds).
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "sw/edt.h"
@@ -63,6 +64,8 @@ class Slam {
   const SlamProfile& profile() const { return profile_; }
   // The last local grids built (for inspection and the accelerator's input size).
   const LocalGrid& fine_grid() const { return fine_; }
+  // Called with every grid the distance transform runs on (for the accelerator's account).
+  void on_grid(std::function<void(const BinaryGrid&, double pixel)> f) { on_grid_ = std::move(f); }
 
   // The steps, exposed for tests.
   std::vector<Point2> read_scan(const Scan& s);
@@ -79,6 +82,7 @@ class Slam {
   bool have_map_ = false, mini_updated_ = false;
   LocalGrid coarse_, fine_;
   SlamProfile profile_;
+  std::function<void(const BinaryGrid&, double)> on_grid_;
 };
 
 double wrap_angle(double a);

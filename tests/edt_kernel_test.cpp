@@ -73,3 +73,13 @@ TEST(EdtKernel, CyclesOnTheTenByTenMap) {
   const auto run = hls::edt(in, out);
   EXPECT_EQ(run.cycles, 2u + 100u * 2u + 10u * 1u + 99u * 214u + 3u);
 }
+
+TEST(EdtKernel, ScheduleFormulaEqualsTheKernelsCount) {
+  for (auto [w, h, density, seed] : std::vector<std::tuple<int, int, double, int>>{
+           {10, 10, 0.1, 21}, {64, 48, 0.02, 22}, {5, 90, 0.3, 23}, {120, 100, 0.01, 24}}) {
+    const auto g = random_grid(w, h, density, uint64_t(seed));
+    hls::axis in, out;
+    for (auto b : words(edt_input(g))) in.write(b);
+    EXPECT_EQ(hls::edt_cycles(g.cells.data(), g.width, g.height), hls::edt(in, out).cycles) << w << "x" << h;
+  }
+}

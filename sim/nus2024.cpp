@@ -1,0 +1,272 @@
+#include "sim/nus2024.h"
+
+#include <chrono>
+#include <filesystem>
+#include <random>
+
+#include <fmt/format.h>
+#include <systemc>
+
+#include "hls/edt.h"
+#include "models/axi_dma.h"
+#include "models/function_thread.h"
+#include "models/memory.h"
+#include "models/ps_mmio.h"
+#include "sw/axi_dma_driver.h"
+
+namespace sim {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+bool is_slam_experiment(const std::string& file) {
+  try {
+    const YAML::Node n = YAML::LoadFile(file);
+    return n.IsMap() && n["kind"].IsDefined() && n["kind"].IsScalar() && n["kind"].Scalar() == "slam";
+  } catch (const YAML::Exception&) {
+    return false;  // load_experiment reports the parse error with its position
+  }
+}
+
+SlamExperiment load_slam_experiment(const std::string& file) {
+  SlamExperiment e;
+  e.file = file;
+  std::vector<Param> none;
+  Section root = Section::load(file, &none);
+  e.name = root.text("experiment");
+  root.choice("kind", {"slam"});
+  root.text("description", "");
+  const fs::path base = fs::path(file).parent_path();
+  {
+    Section p = root.section("platforms");
+    auto path_of = [&](const std::string& key) {
+      const fs::path f = base / p.text(key);
+      if (!fs::exists(f)) p.fail(YAML::Node(), key, fmt::format("no platform file {}", f.string()));
+      return f.string();
+    };
+    e.desktop = load_platform(path_of("desktop"));
+    e.kria = load_platform(path_of("kria"));
+    p.finish();
+    if (!e.kria.has_axi_dma) root.fail(YAML::Node(), "platforms.kria", "the KV260 platform needs an axi_dma section");
+  }
+  {
+    Section w = root.section("workload");
+    e.data = w.text("scans", "synthetic");
+    if (e.data != "synthetic" && !fs::path(e.data).is_absolute()) e.data = (base / e.data).string();
+    e.museum.scans = static_cast<int>(w.integer("count", 1, 1000000, 1000));
+    e.museum.seed = static_cast<uint64_t>(w.integer("seed", 0, INT64_MAX, 1));
+    e.museum.hall = w.number("hall_m", 5, 500, e.museum.hall);
+    e.museum.exhibits = static_cast<int>(w.integer("exhibits", 0, 1000, e.museum.exhibits));
+    w.finish();
+  }
+  {
+    Section s = root.section("slam");
+    e.slam.pixel = s.number("pixel_m", 0.01, 10, e.slam.pixel);
+    e.slam.border = s.number("border_m", 0, 100, e.slam.border);
+    e.slam.max_dist = static_cast<float>(s.integer("max_dist", 1, 100, 10));
+    if (e.slam.max_dist != hls::kEdtMaxDist)
+      s.fail(YAML::Node(), "max_dist", fmt::format("the EDT kernel is built for max_dist {}", hls::kEdtMaxDist));
+    const std::string edt = s.choice("edt", {"bounded", "exact", "naive"}, "bounded");
+    // The platforms run the document's bounded EDT; its fast exact-count form stands in
+    // for it (sw/edt.h), the others are the algorithm alternatives.
+    e.slam.edt = edt == "bounded" ? sw::EdtKind::bounded_counted : edt == "exact" ? sw::EdtKind::exact : sw::EdtKind::naive;
+    s.finish();
+  }
+  {
+    Section h = root.section("accelerator");
+    e.dma_demo_words = static_cast<uint64_t>(h.integer("dma_demo_words", 1, 1ll << 30, 3840ll * 2160ll));
+    e.hls_map_side = static_cast<int>(h.integer("hls_map_side", 1, hls::kEdtMaxSide, 10));
+    h.finish();
+  }
+  root.finish();
+  return e;
+}
+
+namespace {
+
+double seconds(const models::CpuCost& cpu, const sw::OpMix& m) { return cpu.cycles(m) / cpu.params().clock_hz; }
+
+// The AXI DMA model moving `words` 32-bit words out and back through a loopback, driven
+// like PYNQ's demo: S2MM armed, MM2S sent, both waited on, buffers flushed and
+// invalidated. Returns the seconds from the first transfer() to the last wait().
+json dma_round_trips(const Platform& kria, const std::vector<uint64_t>& word_counts) {
+  uint64_t total = 0;
+  for (auto w : word_counts) total += 8 * w + 4096;
+  models::Memory mem(0x1000'0000, total + (1 << 20));
+  models::AxisFifo loop("loop", 1 << 16);
+  sc_core::sc_event moved;
+  const models::CpuCost cost(kria.cpu);
+  models::CpuClock clock(cost);
+  models::AxiDma dma("axi_dma", kria.axi_dma, mem, loop, loop, moved, moved);
+  models::SimulatedPsMmio ps(kria.ps_mmio, clock, dma, mem, mem.base());
+  sw::DmaChannel send(ps, ps, sw::DmaChannel::Direction::mm2s, kria.axi_dma.length_bits);
+  sw::DmaChannel recv(ps, ps, sw::DmaChannel::Direction::s2mm, kria.axi_dma.length_bits);
+  json out = json::array();
+  std::string error;
+  models::FunctionThread cpu("cpu", [&] {
+    try {
+      send.start();
+      recv.start();
+      for (uint64_t words : word_counts) {
+        const auto in = ps.allocate(words * 4), back = ps.allocate(words * 4);
+        const auto t0 = sc_core::sc_time_stamp();
+        recv.transfer(back, words * 4);
+        send.transfer(in, words * 4);
+        send.wait();
+        const size_t got = recv.wait();
+        if (got != words * 4) throw std::runtime_error(fmt::format("S2MM returned {} of {} bytes", got, words * 4));
+        out.push_back({{"words", words}, {"seconds", (sc_core::sc_time_stamp() - t0).to_seconds()}});
+      }
+    } catch (const std::exception& x) {
+      error = x.what();
+    }
+    sc_core::sc_stop();
+  });
+  sc_core::sc_start(sc_core::sc_time(1000, sc_core::SC_SEC), sc_core::SC_EXIT_ON_STARVATION);
+  if (!error.empty()) throw SimulationFault("DMA measurement: " + error);
+  return out;
+}
+
+}  // namespace
+
+RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o) {
+  const auto host_start = std::chrono::steady_clock::now();
+  auto say = [&](const std::string& s) {
+    if (o.progress) fmt::print(stderr, "[cosim] {}\n", s);
+  };
+  say("scans");
+  sw::ScanLog log;
+  std::vector<sw::Pose2> truth;
+  if (e.data == "synthetic") {
+    log = sw::synthetic_museum(e.museum).log;
+  } else {
+    log = fs::path(e.data).extension() == ".log" ? sw::read_carmen(e.data) : sw::read_scan_csv(e.data);
+    if (int(log.scans.size()) > e.museum.scans) log.scans.resize(size_t(e.museum.scans));
+  }
+  for (const auto& s : log.scans) truth.push_back(s.pose);
+  const bool have_truth = !log.scans.empty() && log.scans.front().has_pose;
+
+  say("SLAM");
+  sw::Slam slam(log.geometry, e.slam);
+  // Each grid the EDT runs on: its size and the EDT kernel's cycles for it.
+  uint64_t calls = 0, words = 0, kernel_cycles = 0, occupied = 0;
+  int32_t max_w = 0, max_h = 0;
+  slam.on_grid([&](const sw::BinaryGrid& g, double) {
+    ++calls;
+    words += g.cells.size();
+    kernel_cycles += hls::edt_cycles(g.cells.data(), g.width, g.height);
+    for (auto c : g.cells) occupied += c;
+    max_w = std::max(max_w, g.width);
+    max_h = std::max(max_h, g.height);
+  });
+  for (const auto& s : log.scans) slam.step(s);
+  const sw::SlamProfile& prof = slam.profile();
+
+  // Software on each platform: the SLAM's counts, function by function.
+  auto profile_on = [&](const Platform& p) {
+    const models::CpuCost cpu(p.cpu);
+    json f = {{"ReadAScan", seconds(cpu, prof.read_scan)},
+              {"ExtractLocalMap", seconds(cpu, prof.extract_local_map)},
+              {"OccupationalGrid", seconds(cpu, prof.occupancy_grid)},
+              {"euclidean_distance_transform2", seconds(cpu, prof.edt)},
+              {"ScanMatch", seconds(cpu, prof.scan_match)},
+              {"MapUpdate", seconds(cpu, prof.map_update)}};
+    double total = 0;
+    for (auto it = f.begin(); it != f.end(); ++it) total += it.value().get<double>();
+    return json{{"functions", f}, {"total_s", total}, {"edt2_s", f["euclidean_distance_transform2"]},
+                {"edt2_share", f["euclidean_distance_transform2"].get<double>() / total}};
+  };
+  const json desktop = profile_on(e.desktop), kria = profile_on(e.kria);
+
+  // The EDT IP on the document's small C/RTL map: a random bitmap of the SLAM's own
+  // occupancy density.
+  const double density = words ? double(occupied) / double(words) : 0.02;
+  std::mt19937_64 rng(e.museum.seed);
+  std::bernoulli_distribution occ(density);
+  std::vector<uint8_t> small(size_t(e.hls_map_side) * size_t(e.hls_map_side));
+  for (auto& c : small) c = occ(rng);
+  const double period = 1.0 / e.kria.pl_clock_hz;
+  const double hls_small_s = double(hls::edt_cycles(small.data(), e.hls_map_side, e.hls_map_side)) * period;
+
+  say("AXI DMA");
+  const uint64_t scan_words = 400ull * 400ull;  // the document's per-scan EDT2 input
+  const json dma = in_children({[&] { return dma_round_trips(e.kria, {e.dma_demo_words, scan_words}); }})[0];
+  const double demo_s = dma[0]["seconds"].get<double>(), scan_s = dma[1]["seconds"].get<double>();
+  const double ns_per_word = demo_s / double(e.dma_demo_words) * 1e9;
+
+  // The KV260 + EDT IP, by the document's method (its Table 9) from these numbers...
+  const double scans = double(log.scans.size());
+  const double doc_method = kria["total_s"].get<double>() - kria["edt2_s"].get<double>() + scans * (scan_s + hls_small_s);
+  // ...and for the grids the SLAM really transforms: each one moved by the DMA (its time
+  // scaled from the 400 x 400 round trip) and run by the IP at its full size.
+  const double per_word_s = scan_s / double(scan_words);
+  const double full_size = kria["total_s"].get<double>() - kria["edt2_s"].get<double>() +
+                           double(words) * per_word_s + double(kernel_cycles) * period;
+
+  json s;
+  s["experiment"] = e.name;
+  s["workload"] = {{"scans", log.scans.size()}, {"data", e.data == "synthetic" ? "synthetic" : fs::path(e.data).filename().string()},
+                   {"edt_calls", calls}, {"edt_cells", words}, {"largest_grid", fmt::format("{}x{}", max_w, max_h)},
+                   {"occupied_share", density}, {"map_points", slam.map_points().size()}};
+  if (have_truth) s["trajectory"] = {{"ate_rmse_m", sw::ate_rmse(slam.trajectory(), truth)}};
+  s["desktop"] = desktop;
+  s["kria"] = kria;
+  s["accelerator"] = {{"dma_demo_s", demo_s}, {"dma_ns_per_word", ns_per_word}, {"dma_scan_round_trip_s", scan_s},
+                      {"edt_latency_small_map_s", hls_small_s}, {"edt_kernel_cycles_all_grids", kernel_cycles},
+                      {"edt_latency_mean_per_grid_s", calls ? double(kernel_cycles) * period / double(calls) : 0},
+                      {"total_document_method_s", doc_method}, {"total_full_size_s", full_size}};
+  s["figures"] = {{"desktop.sw.total_s", desktop["total_s"]}, {"desktop.sw.edt2_s", desktop["edt2_s"]},
+                  {"desktop.sw.edt2_share", desktop["edt2_share"]}, {"kria.sw.total_s", kria["total_s"]},
+                  {"kria.sw.edt2_s", kria["edt2_s"]}, {"kria.hls.edt_latency_s", hls_small_s},
+                  {"kria.dma.ns_per_word", ns_per_word}, {"kria.dma.overhead_per_scan_s", scan_s},
+                  {"kria.hw.total_s", doc_method}};
+  json calibrated = json::array();
+  for (const auto* p : {&e.desktop, &e.kria})
+    for (const auto& q : p->params)
+      if (!q.calibrated.empty())
+        calibrated.push_back({{"parameter", q.key}, {"platform", p->name}, {"value", q.value}, {"figure", q.calibrated}, {"note", q.note}});
+  s["calibrated_parameters"] = calibrated;
+
+  const double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - host_start).count();
+  say(fmt::format("done in {:.2f} s of host time", host_s));
+  return {s, {{"host_seconds", host_s}}};
+}
+
+std::string slam_report(const SlamExperiment& e, const json& s) {
+  const json& w = s["workload"];
+  std::string r = fmt::format("# {}: 2D LIDAR SLAM, desktop and Kria KV260\n\n", e.name);
+  r += fmt::format("Workload: {} scans ({}), {} distance transforms of up to {} cells ({} cells in all).\n\n",
+                   w["scans"].get<uint64_t>(), w["data"].get<std::string>(), w["edt_calls"].get<uint64_t>(),
+                   w["largest_grid"].get<std::string>(), w["edt_cells"].get<uint64_t>());
+  if (s.contains("trajectory"))
+    r += fmt::format("Trajectory error (ATE RMSE) against the ground truth: {:.3f} m.\n\n", s["trajectory"]["ate_rmse_m"].get<double>());
+  r += "## Software profile (the document's Figure 9)\n\n| function | desktop s | share | KV260 s | share |\n|---|---:|---:|---:|---:|\n";
+  const json& df = s["desktop"]["functions"];
+  const json& kf = s["kria"]["functions"];
+  const double dt = s["desktop"]["total_s"].get<double>(), kt = s["kria"]["total_s"].get<double>();
+  for (auto it = df.begin(); it != df.end(); ++it)
+    r += fmt::format("| {} | {:.2f} | {:.2f} % | {:.2f} | {:.2f} % |\n", it.key(), it.value().get<double>(),
+                     100 * it.value().get<double>() / dt, kf[it.key()].get<double>(), 100 * kf[it.key()].get<double>() / kt);
+  r += fmt::format("| total | {:.2f} | | {:.2f} | |\n", dt, kt);
+  const json& a = s["accelerator"];
+  r += "\n## EDT accelerator on the KV260 (the document's Tables 8-10)\n\n";
+  r += fmt::format("- AXI DMA model, PYNQ's demo array: {:.4f} s, {:.3f} ns a word; a 400 x 400 map out and back: {:.5f} s.\n",
+                   a["dma_demo_s"].get<double>(), a["dma_ns_per_word"].get<double>(), a["dma_scan_round_trip_s"].get<double>());
+  r += fmt::format("- EDT IP latency on a {} x {} map (the document's C/RTL size): {:.6f} s.\n", e.hls_map_side, e.hls_map_side,
+                   a["edt_latency_small_map_s"].get<double>());
+  r += fmt::format("- EDT IP latency on the maps the SLAM really builds: {:.4f} s a grid on average.\n",
+                   a["edt_latency_mean_per_grid_s"].get<double>());
+  r += fmt::format("- 1000-scan total by the document's method (small-map latency a scan): {:.2f} s.\n",
+                   a["total_document_method_s"].get<double>());
+  r += fmt::format("- The same with the full-size maps: {:.2f} s.\n\n", a["total_full_size_s"].get<double>());
+  r += "The document applied its 10 x 10 C/RTL latency to every 400 x 400 scan. Under the default directives "
+       "the bounded EDT visits up to 21 x 21 window cells for each of the map's cells, so the full-size latency "
+       "is that many times larger: the IP as built would not make the KV260 faster than its own A53 software "
+       "until its loops are pipelined and unrolled (the directives of the document's Table 7, not yet modelled).\n";
+  r += "\n## Calibrated parameters\n\n";
+  for (const auto& c : s["calibrated_parameters"])
+    r += fmt::format("- {}: `{}` = {} fitted to `{}`. {}\n", c["platform"].get<std::string>(), c["parameter"].get<std::string>(),
+                     c["value"].get<double>(), c["figure"].get<std::string>(), c["note"].get<std::string>());
+  return r;
+}
+
+}  // namespace sim

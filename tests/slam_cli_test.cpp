@@ -1,0 +1,63 @@
+// `cosim run` on the SLAM experiment (reduced: 40 scans, a small DMA array): deterministic,
+// every figure present and sane, the EDT IP's full-size latency far above the small map's,
+// and a bad SLAM config refused with its position.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+std::string variant(const std::string& from, const std::string& to, const std::string& name) {
+  std::string s = slurp("configs/experiments/nus2024.yaml");
+  for (auto [a, b] : {std::pair<std::string, std::string>{"count: 1000", "count: 40"},
+                      {"dma_demo_words: 8294400", "dma_demo_words: 100000"}, {from, to}}) {
+    const auto at = s.find(a);
+    if (!a.empty() && at != std::string::npos) s.replace(at, a.size(), b);
+  }
+  const std::string path = "configs/experiments/.test-" + name + ".yaml";
+  std::ofstream(path) << s;
+  return path;
+}
+int cosim(const std::string& args) {
+  return WEXITSTATUS(std::system((std::string(COSIM_BINARY) + " " + args + " 2>" +
+                                  (fs::temp_directory_path() / "cosim-slam-stderr.txt").string()).c_str()));
+}
+}  // namespace
+
+TEST(SlamCli, RunIsDeterministicAndComplete) {
+  const auto cfg = variant("", "", "slam-small");
+  const fs::path a = fs::temp_directory_path() / "cosim-slam-a", b = fs::temp_directory_path() / "cosim-slam-b";
+  ASSERT_EQ(cosim("run " + cfg + " --out " + a.string()), 0) << slurp(fs::temp_directory_path() / "cosim-slam-stderr.txt");
+  ASSERT_EQ(cosim("run " + cfg + " --out " + b.string()), 0);
+  EXPECT_EQ(slurp(a / "summary.json"), slurp(b / "summary.json"));
+  const auto s = nlohmann::json::parse(slurp(a / "summary.json"));
+  const auto& f = s["figures"];
+  EXPECT_GT(f["desktop.sw.edt2_share"].get<double>(), 0.5);
+  EXPECT_LT(f["desktop.sw.edt2_share"].get<double>(), 1.0);
+  EXPECT_GT(f["kria.dma.ns_per_word"].get<double>(), 1.0);
+  EXPECT_GT(s["accelerator"]["edt_latency_mean_per_grid_s"].get<double>(),
+            100 * f["kria.hls.edt_latency_s"].get<double>());
+  EXPECT_LT(s["trajectory"]["ate_rmse_m"].get<double>(), 0.2);
+  EXPECT_NE(slurp(a / "report.md").find("euclidean_distance_transform2"), std::string::npos);
+}
+
+TEST(SlamCli, BadConfigIsRefusedWithItsPosition) {
+  const auto cfg = variant("max_dist: 10", "max_dist: 12", "slam-bad");
+  const fs::path out = fs::temp_directory_path() / "cosim-slam-bad";
+  fs::remove_all(out);
+  EXPECT_EQ(cosim("run " + cfg + " --out " + out.string()), 2);
+  EXPECT_FALSE(fs::exists(out));
+  const std::string err = slurp(fs::temp_directory_path() / "cosim-slam-stderr.txt");
+  EXPECT_TRUE(std::regex_search(err, std::regex(R"(\.test-slam-bad\.yaml:\d+:\d+: slam\.max_dist: the EDT kernel is built for max_dist 10)")))
+      << err;
+}
