@@ -78,7 +78,7 @@ class VerilatedKernel final : public StreamKernel {
     const bool out_hs = *out_.pins.tvalid && *out_.pins.tready;
     waited |= *out_.pins.tvalid && !*out_.pins.tready;
     moved |= out_hs;
-    const Beat out_beat{*out_.pins.tdata, *out_.pins.tlast != 0, now_ps + period_ps};
+    const Beat out_beat{*out_.pins.tdata, *out_.pins.tlast != 0 && !drop_tlast_, now_ps + period_ps};
     const bool was_idle = top_->idle_o;
 
     top_->clk_i = 1;
@@ -128,6 +128,8 @@ class VerilatedKernel final : public StreamKernel {
   }
   const std::vector<KernelRunRecord>& runs() const override { return runs_; }
 
+  void drop_tlast(bool drop) override { drop_tlast_ = drop; }
+
   void trace_to(const std::string& path, uint64_t max_cycles) override {
     fst_ = std::make_unique<VerilatedFstC>();
     top_->trace(fst_.get(), 99);
@@ -145,7 +147,7 @@ class VerilatedKernel final : public StreamKernel {
   std::unique_ptr<Top> top_;
   std::vector<Port> in_;
   Port out_{};
-  bool busy_ = false;
+  bool busy_ = false, drop_tlast_ = false;
   uint64_t stalled_ = 0;
   std::vector<KernelRunRecord> runs_;
   std::unique_ptr<VerilatedFstC> fst_;

@@ -39,6 +39,9 @@ class StreamKernel {
   virtual std::string describe_state() const = 0;
   virtual const std::vector<KernelRunRecord>& runs() const = 0;
   virtual void trace_to(const std::string& fst_path, uint64_t max_cycles) = 0;
+  // Fault injection: the output's TLAST left unconnected (tied low) in the block design,
+  // as in the NUS document's failed AXI-DMA integration (its Figure 15).
+  virtual void drop_tlast(bool drop) = 0;
 };
 
 // Kernel names: "og", "pf", "bs" (segmentation), "edt" (distance transform).

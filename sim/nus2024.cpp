@@ -12,7 +12,10 @@
 #include "models/function_thread.h"
 #include "models/memory.h"
 #include "models/ps_mmio.h"
+#include "models/pl_domain.h"
+#include "models/stream_kernel.h"
 #include "sw/axi_dma_driver.h"
+#include "sw/edt_offload.h"
 
 namespace sim {
 namespace fs = std::filesystem;
@@ -75,6 +78,8 @@ SlamExperiment load_slam_experiment(const std::string& file) {
     Section h = root.section("accelerator");
     e.dma_demo_words = static_cast<uint64_t>(h.integer("dma_demo_words", 1, 1ll << 30, 3840ll * 2160ll));
     e.hls_map_side = static_cast<int>(h.integer("hls_map_side", 1, hls::kEdtMaxSide, 10));
+    e.cosim_grid_side = static_cast<int>(h.integer("cosim_grid_side", 4, hls::kEdtMaxSide, 120));
+    e.tlast_connected = h.choice("tlast", {"connected", "unconnected"}, "connected") == "connected";
     h.finish();
   }
   root.finish();
@@ -124,6 +129,49 @@ json dma_round_trips(const Platform& kria, const std::vector<uint64_t>& word_cou
   sc_core::sc_start(sc_core::sc_time(1000, sc_core::SC_SEC), sc_core::SC_EXIT_ON_STARVATION);
   if (!error.empty()) throw SimulationFault("DMA measurement: " + error);
   return out;
+}
+
+// One EDT offloaded through the whole co-simulated path: the PS program (sw/edt_offload)
+// drives the AXI DMA model, which feeds the Verilated EDT kernel in the PL clock domain
+// and takes its map back. The map must be the software's.
+json cosim_edt_offload(const Platform& kria, const sw::BinaryGrid& g, bool tlast_connected) {
+  models::Memory mem(0x1000'0000, 16 * g.cells.size() + (1 << 20));
+  models::PlDomain pl("pl", kria.pl_clock_hz, 1000);
+  auto kernel = models::make_kernel("edt");
+  kernel->drop_tlast(!tlast_connected);
+  models::AxisFifo to_kernel("mm2s_to_edt", 1024), from_kernel("edt_to_s2mm", 1024);
+  kernel->bind_input(0, &to_kernel);
+  kernel->bind_output(&from_kernel);
+  pl.add_kernel(kernel.get());
+  pl.watch_input(&to_kernel);
+  const models::CpuCost cost(kria.cpu);
+  models::CpuClock clock(cost);
+  models::AxiDma dma("axi_dma", kria.axi_dma, mem, to_kernel, from_kernel, pl.fifo_changed, pl.progress);
+  models::SimulatedPsMmio ps(kria.ps_mmio, clock, dma, mem, mem.base());
+  sw::DmaChannel send(ps, ps, sw::DmaChannel::Direction::mm2s, kria.axi_dma.length_bits);
+  sw::DmaChannel recv(ps, ps, sw::DmaChannel::Direction::s2mm, kria.axi_dma.length_bits);
+  std::string error;
+  double took = 0;
+  sw::DistanceMap map;
+  models::FunctionThread cpu("cpu", [&] {
+    try {
+      send.start();
+      recv.start();
+      const auto t0 = sc_core::sc_time_stamp();
+      map = sw::edt_on_fpga(send, recv, ps, g);
+      took = (sc_core::sc_time_stamp() - t0).to_seconds();
+    } catch (const std::exception& x) {
+      error = x.what();
+    }
+    sc_core::sc_stop();
+  });
+  sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_SEC), sc_core::SC_EXIT_ON_STARVATION);
+  if (!error.empty())
+    throw SimulationFault(fmt::format("simulation fault at t={:.6f} s: {}", sc_core::sc_time_stamp().to_seconds(), error));
+  if (!(map == sw::edt_bounded(g, hls::kEdtMaxDist)))
+    throw SimulationFault("simulation fault: the EDT IP's map differs from the software's");
+  const auto& runs = kernel->runs();
+  return {{"seconds", took}, {"kernel_cycles", runs.empty() ? 0 : runs.front().cycles}, {"cells", g.cells.size()}};
 }
 
 }  // namespace
@@ -187,6 +235,17 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o) {
   const double period = 1.0 / e.kria.pl_clock_hz;
   const double hls_small_s = double(hls::edt_cycles(small.data(), e.hls_map_side, e.hls_map_side)) * period;
 
+  // A crop of the last fine grid, through the co-simulated accelerator.
+  const sw::BinaryGrid& fine = slam.fine_grid().occupied;
+  const int32_t side = std::min({e.cosim_grid_side, fine.width, fine.height});
+  sw::BinaryGrid crop{side, side, std::vector<uint8_t>(size_t(side) * size_t(side))};
+  for (int32_t y = 0; y < side; ++y)
+    for (int32_t x = 0; x < side; ++x)
+      crop.cells[size_t(y) * size_t(side) + size_t(x)] =
+          fine.at(x + (fine.width - side) / 2, y + (fine.height - side) / 2);
+  say("EDT offload, co-simulated");
+  const json offload = in_children({[&] { return cosim_edt_offload(e.kria, crop, e.tlast_connected); }})[0];
+
   say("AXI DMA");
   const uint64_t scan_words = 400ull * 400ull;  // the document's per-scan EDT2 input
   const json dma = in_children({[&] { return dma_round_trips(e.kria, {e.dma_demo_words, scan_words}); }})[0];
@@ -213,7 +272,13 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o) {
   s["accelerator"] = {{"dma_demo_s", demo_s}, {"dma_ns_per_word", ns_per_word}, {"dma_scan_round_trip_s", scan_s},
                       {"edt_latency_small_map_s", hls_small_s}, {"edt_kernel_cycles_all_grids", kernel_cycles},
                       {"edt_latency_mean_per_grid_s", calls ? double(kernel_cycles) * period / double(calls) : 0},
-                      {"total_document_method_s", doc_method}, {"total_full_size_s", full_size}};
+                      {"total_document_method_s", doc_method}, {"total_full_size_s", full_size},
+                      {"cosim_offload", {{"grid", fmt::format("{}x{}", side, side)},
+                                         {"seconds", offload["seconds"]},
+                                         {"kernel_cycles", offload["kernel_cycles"]},
+                                         {"model_estimate_s", double(crop.cells.size()) * per_word_s +
+                                                                  double(hls::edt_cycles(crop.cells.data(), side, side)) * period},
+                                         {"map_equals_software", true}}}};
   s["figures"] = {{"desktop.sw.total_s", desktop["total_s"]}, {"desktop.sw.edt2_s", desktop["edt2_s"]},
                   {"desktop.sw.edt2_share", desktop["edt2_share"]}, {"kria.sw.total_s", kria["total_s"]},
                   {"kria.sw.edt2_s", kria["edt2_s"]}, {"kria.hls.edt_latency_s", hls_small_s},
@@ -257,7 +322,11 @@ std::string slam_report(const SlamExperiment& e, const json& s) {
                    a["edt_latency_mean_per_grid_s"].get<double>());
   r += fmt::format("- 1000-scan total by the document's method (small-map latency a scan): {:.2f} s.\n",
                    a["total_document_method_s"].get<double>());
-  r += fmt::format("- The same with the full-size maps: {:.2f} s.\n\n", a["total_full_size_s"].get<double>());
+  r += fmt::format("- The same with the full-size maps: {:.2f} s.\n", a["total_full_size_s"].get<double>());
+  const json& co = a["cosim_offload"];
+  r += fmt::format("- Co-simulated offload of a {} crop of a real grid (PS program, AXI DMA, Verilated EDT kernel): "
+                   "{:.5f} s against the models' estimate of {:.5f} s; the map equals the software's.\n\n",
+                   co["grid"].get<std::string>(), co["seconds"].get<double>(), co["model_estimate_s"].get<double>());
   r += "The document applied its 10 x 10 C/RTL latency to every 400 x 400 scan. Under the default directives "
        "the bounded EDT visits up to 21 x 21 window cells for each of the map's cells, so the full-size latency "
        "is that many times larger: the IP as built would not make the KV260 faster than its own A53 software "

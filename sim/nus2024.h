@@ -20,6 +20,8 @@ struct SlamExperiment {
   sw::SlamParams slam;
   uint64_t dma_demo_words = 3840ull * 2160ull;  // PYNQ's DMA demo array
   int hls_map_side = 10;                        // the document's C/RTL co-simulation map
+  int cosim_grid_side = 120;  // a crop of a real grid, offloaded through the co-simulation
+  bool tlast_connected = true;  // false: the document's Figure 15 failure
 };
 
 // True if the YAML file declares `kind: slam`.

@@ -49,6 +49,10 @@ TEST(SlamCli, RunIsDeterministicAndComplete) {
             100 * f["kria.hls.edt_latency_s"].get<double>());
   EXPECT_LT(s["trajectory"]["ate_rmse_m"].get<double>(), 0.2);
   EXPECT_NE(slurp(a / "report.md").find("euclidean_distance_transform2"), std::string::npos);
+  // The co-simulated offload agrees with the per-grid model the full-size total uses.
+  const auto& co = s["accelerator"]["cosim_offload"];
+  EXPECT_TRUE(co["map_equals_software"].get<bool>());
+  EXPECT_NEAR(co["seconds"].get<double>(), co["model_estimate_s"].get<double>(), 0.02 * co["model_estimate_s"].get<double>());
 }
 
 TEST(SlamCli, BadConfigIsRefusedWithItsPosition) {
@@ -60,4 +64,19 @@ TEST(SlamCli, BadConfigIsRefusedWithItsPosition) {
   const std::string err = slurp(fs::temp_directory_path() / "cosim-slam-stderr.txt");
   EXPECT_TRUE(std::regex_search(err, std::regex(R"(\.test-slam-bad\.yaml:\d+:\d+: slam\.max_dist: the EDT kernel is built for max_dist 10)")))
       << err;
+}
+
+// The document's Figure 15 failure: the EDT IP's TLAST unconnected. The run must end with
+// exit status 3 and a diagnosis naming the S2MM channel and the missing TLAST, found in
+// simulated time.
+TEST(SlamCli, MissingTlastIsASimulationFaultNamingS2mm) {
+  const auto cfg = variant("tlast: connected", "tlast: unconnected", "slam-no-tlast");
+  const fs::path out = fs::temp_directory_path() / "cosim-slam-no-tlast";
+  fs::remove_all(out);
+  EXPECT_EQ(cosim("run " + cfg + " --out " + out.string()), 3);
+  EXPECT_FALSE(fs::exists(out));
+  const std::string err = slurp(fs::temp_directory_path() / "cosim-slam-stderr.txt");
+  EXPECT_NE(err.find("simulation fault at t="), std::string::npos) << err;
+  EXPECT_NE(err.find("S2MM channel busy"), std::string::npos) << err;
+  EXPECT_NE(err.find("no TLAST"), std::string::npos) << err;
 }

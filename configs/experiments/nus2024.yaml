@@ -20,3 +20,5 @@ slam:
 accelerator:
   dma_demo_words: 8294400     # 3840 x 2160, PYNQ's DMA demo
   hls_map_side: 10            # the document's C/RTL co-simulation map
+  cosim_grid_side: 120        # a crop of a real grid offloaded through the co-simulation
+  tlast: connected            # unconnected: the document's Figure 15 failure (exit 3)
