@@ -62,6 +62,7 @@ add_library(cosim_sim STATIC ${SIM_SOURCES})
 target_link_libraries(cosim_sim PUBLIC cosim_models yaml-cpp nlohmann_json::nlohmann_json
                       fmt::fmt Threads::Threads)
 target_compile_definitions(cosim_sim PUBLIC COSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(cosim_sim PRIVATE /usr/include)  # <stb/stb_image_write.h>, libstb-dev
 add_executable(cosim sim/main.cpp)
 target_link_libraries(cosim PRIVATE cosim_sim)
 

@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libgtest-dev libfmt-dev libyaml-cpp-dev
   libcli11-dev         # command line
   nlohmann-json3-dev   # summary.json / figures.json
+  libstb-dev           # stb_image_write: the SLAM map and trajectory as PNG
   yosys                # checks the RTL stays synthesizable (and, later, resources)
   gtkwave              # opens --trace waves; its fst2vcd lets the tests read them
 )

@@ -42,7 +42,7 @@ int sc_main(int argc, char** argv) {
   try {
     if (*run && sim::is_slam_experiment(config)) {
       const sim::SlamExperiment e = sim::load_slam_experiment(config);
-      sim::write_slam_run(out, e, sim::run_slam_experiment(e, opts));
+      sim::write_slam_run(out, e, opts);
     } else if (*run) {
       const sim::Experiment e = sim::load_experiment(config);
       sim::write_run(out, e, sim::run_experiment(e, opts));

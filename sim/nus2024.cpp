@@ -8,6 +8,7 @@
 #include <systemc>
 
 #include "hls/edt.h"
+#include "sim/images.h"
 #include "models/axi_dma.h"
 #include "models/function_thread.h"
 #include "models/memory.h"
@@ -176,7 +177,7 @@ json cosim_edt_offload(const Platform& kria, const sw::BinaryGrid& g, bool tlast
 
 }  // namespace
 
-RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o) {
+RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, const std::string& image_dir) {
   const auto host_start = std::chrono::steady_clock::now();
   auto say = [&](const std::string& s) {
     if (o.progress) fmt::print(stderr, "[cosim] {}\n", s);
@@ -208,6 +209,9 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o) {
   });
   for (const auto& s : log.scans) slam.step(s);
   const sw::SlamProfile& prof = slam.profile();
+  if (!image_dir.empty())
+    write_map_png((fs::path(image_dir) / "map.png").string(), slam.map_points(), slam.trajectory(),
+                  have_truth ? truth : std::vector<sw::Pose2>{});
 
   // Software on each platform: the SLAM's counts, function by function.
   auto profile_on = [&](const Platform& p) {

@@ -138,7 +138,10 @@ void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
   const fs::path src = COSIM_SOURCE_DIR;
   const auto published = load_published((src / "configs/published/nus2024.yaml").string());
   const SlamExperiment e = load_slam_experiment((src / "configs/experiments/nus2024.yaml").string());
-  const RunResult r = run_slam_experiment(e, o);
+  StagedDir d(dir);
+  const fs::path run = d.path() / "nus2024";
+  fs::create_directories(run);
+  const RunResult r = run_slam_experiment(e, o, run.string());
   std::set<std::string> calibrated;
   for (const auto* p : {&e.desktop, &e.kria})
     for (const auto& q : p->params)
@@ -159,11 +162,8 @@ void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
   for (const auto& c : r.summary["calibrated_parameters"])
     md += fmt::format("- {}: `{}` = {} fitted to `{}`: {}\n", c["platform"].get<std::string>(), c["parameter"].get<std::string>(),
                       c["value"].get<double>(), c["figure"].get<std::string>(), c["note"].get<std::string>());
-  StagedDir d(dir);
   write_text(d.path() / "figures.json", figures.dump(2) + "\n");
   write_text(d.path() / "REPRODUCTION.md", md);
-  const fs::path run = d.path() / "nus2024";
-  fs::create_directories(run);
   write_text(run / "summary.json", r.summary.dump(2) + "\n");
   write_text(run / "host.json", r.host.dump(2) + "\n");
   write_text(run / "report.md", slam_report(e, r.summary));
@@ -172,8 +172,9 @@ void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
 
 }  // namespace
 
-void write_slam_run(const std::string& dir, const SlamExperiment& e, const RunResult& r) {
+void write_slam_run(const std::string& dir, const SlamExperiment& e, const RunOptions& o) {
   StagedDir d(dir);
+  const RunResult r = run_slam_experiment(e, o, d.path().string());
   write_text(d.path() / "summary.json", r.summary.dump(2) + "\n");
   write_text(d.path() / "host.json", r.host.dump(2) + "\n");
   write_text(d.path() / "report.md", slam_report(e, r.summary));

@@ -12,7 +12,8 @@
 namespace sim {
 
 void write_run(const std::string& dir, const Experiment& e, const RunResult& r);
-void write_slam_run(const std::string& dir, const SlamExperiment& e, const RunResult& r);
+// Runs the SLAM experiment into dir (summary.json, report.md, host.json, map.png).
+void write_slam_run(const std::string& dir, const SlamExperiment& e, const RunOptions& o);
 
 // Published figures the project compares against (configs/published/PAPER.yaml).
 struct Published {

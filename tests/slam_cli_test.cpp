@@ -49,6 +49,9 @@ TEST(SlamCli, RunIsDeterministicAndComplete) {
             100 * f["kria.hls.edt_latency_s"].get<double>());
   EXPECT_LT(s["trajectory"]["ate_rmse_m"].get<double>(), 0.2);
   EXPECT_NE(slurp(a / "report.md").find("euclidean_distance_transform2"), std::string::npos);
+  const std::string png = slurp(a / "map.png");
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");  // the map and trajectory as an image
   // The co-simulated offload agrees with the per-grid model the full-size total uses.
   const auto& co = s["accelerator"]["cosim_offload"];
   EXPECT_TRUE(co["map_equals_software"].get<bool>());
