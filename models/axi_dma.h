@@ -66,6 +66,8 @@ class AxiDma : public sc_core::sc_module, public MmioDevice {
   void mmio_write(uint32_t offset, uint32_t value) override { write(offset, value); }
   uint64_t progress_signature() const override;
   bool waiting_for_data() const override { return blocked_ != 0; }
+  bool busy() const override { return mm2s_.busy || s2mm_.busy; }
+  sc_core::sc_event& changed() override { return done_; }
   bool mm2s_interrupt() const;
   bool s2mm_interrupt() const;
   // What each channel is doing, for a fault's diagnosis.

@@ -139,6 +139,7 @@ void AxisFifoIp::transmit() {
     }
     if (t > now_ps()) sc_core::wait(sc_core::sc_time(double(t - now_ps()), sc_core::SC_PS));
     regs_.hw(ISR) |= TC;
+    changed_.notify(sc_core::SC_ZERO_TIME);
   }
 }
 
@@ -158,6 +159,7 @@ void AxisFifoIp::receive() {
       rx_done_.push_back(std::move(rx_partial_));
       rx_partial_ = {};
       regs_.hw(ISR) |= RC;
+      changed_.notify(sc_core::SC_ZERO_TIME);
     }
   }
 }

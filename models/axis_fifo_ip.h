@@ -54,6 +54,8 @@ class AxisFifoIp : public sc_core::sc_module, public MmioDevice {
   void mmio_write(uint32_t offset, uint32_t value) override;
   uint64_t progress_signature() const override;
   bool waiting_for_data() const override { return blocked_ != 0; }
+  bool busy() const override { return !tx_lengths_.empty() || !tx_.empty() || !rx_partial_.words.empty(); }
+  sc_core::sc_event& changed() override { return changed_; }
   std::string describe() const override;
   bool interrupt() const { return (regs_.read(pio::ISR) & regs_.read(pio::IER)) != 0; }
 
@@ -84,6 +86,7 @@ class AxisFifoIp : public sc_core::sc_module, public MmioDevice {
   bool have_reading_ = false;
   uint64_t beat_ps_;
   int blocked_ = 0;
+  sc_core::sc_event changed_;
 };
 
 }  // namespace models

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include <systemc>
+
 namespace models {
 
 class MmioDevice {
@@ -18,6 +20,10 @@ class MmioDevice {
   // True while the device waits on a stream for data or space (not merely for a
   // completion it has already scheduled): only then can an unchanging device be stuck.
   virtual bool waiting_for_data() const = 0;
+  // True while the device has work under way (a transfer, a packet being sent).
+  virtual bool busy() const = 0;
+  // Notified whenever the device's registers change on its own (a transfer completes).
+  virtual sc_core::sc_event& changed() = 0;
   virtual std::string describe() const = 0;
 };
 

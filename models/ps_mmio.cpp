@@ -17,7 +17,22 @@ void SimulatedPsMmio::access() {
 
 uint32_t SimulatedPsMmio::read32(uint32_t offset) {
   access();
-  const uint32_t v = device_.mmio_read(offset);
+  uint32_t v = device_.mmio_read(offset);
+  repeats_ = (offset == last_offset_ && v == last_value_) ? repeats_ + 1 : 0;
+  // The third identical read in a row is a poll loop (two may be a program's own checks:
+  // transfer() then wait()); skip ahead only then.
+  if (repeats_ >= 2 && device_.busy() && !device_.waiting_for_data()) {
+    const uint64_t t0 = CpuClock::now_ps(), period = CpuClock::to_ps(p_.register_access_s);
+    sc_core::wait(device_.changed());
+    const uint64_t polls = (CpuClock::now_ps() - t0 + period - 1) / period;
+    CpuClock::wait_until(t0 + polls * period);
+    cpu_.busy(polls * period);
+    accesses_ += polls;
+    skipped_polls_ += polls;
+    v = device_.mmio_read(offset);
+  }
+  last_offset_ = offset;
+  last_value_ = v;
   // Anything the device did restarts the stall clock.
   const uint64_t signature = device_.progress_signature();
   if (signature != seen_signature_ || !device_.waiting_for_data()) {
@@ -32,6 +47,8 @@ uint32_t SimulatedPsMmio::read32(uint32_t offset) {
 
 void SimulatedPsMmio::write32(uint32_t offset, uint32_t value) {
   access();
+  last_offset_ = ~0u;  // a write ends any poll loop (and may change what a read returns)
+  repeats_ = 0;
   device_.mmio_write(offset, value);
 }
 

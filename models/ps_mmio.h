@@ -8,6 +8,13 @@
 // A program polling a device that does nothing any more (its progress signature stays
 // put) is a simulation fault after `stall_limit_s` of simulated time: PYNQ's wait() on a
 // DMA channel that never completes would otherwise spin until the time limit.
+//
+// Polls are fast-forwarded: a read that repeats the last two (same register, same value)
+// on a device busy with a completion it has already scheduled (not waiting for data)
+// cannot see a change before that completion, so the backend waits for the device's next
+// change and resumes the program at its next poll, charging the skipped polls as CPU
+// time. Exact but for the few cycles of loop code between polls, which are not charged:
+// a 0.6 s wait polled every 150 ns is 4 million SystemC waits otherwise.
 #pragma once
 #include <cstdint>
 #include <stdexcept>
@@ -59,6 +66,12 @@ class SimulatedPsMmio final : public sw::Mmio, public sw::DmaMemory {
   uint64_t cache_ps_ = 0, accesses_ = 0;
   // Stall detection: what was last seen, and since when it has not changed.
   uint64_t seen_signature_ = 0, seen_since_ps_ = 0;
+  uint32_t last_offset_ = ~0u, last_value_ = 0;
+  int repeats_ = 0;
+  uint64_t skipped_polls_ = 0;
+
+ public:
+  uint64_t skipped_polls() const { return skipped_polls_; }
 };
 
 }  // namespace models

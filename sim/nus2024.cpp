@@ -10,6 +10,7 @@
 #include "hls/edt.h"
 #include "sim/images.h"
 #include "models/axi_dma.h"
+#include "models/edt_ip_model.h"
 #include "models/function_thread.h"
 #include "models/memory.h"
 #include "models/ps_mmio.h"
@@ -159,7 +160,8 @@ json cosim_edt_offload(const Platform& kria, const sw::BinaryGrid& g, bool tlast
       send.start();
       recv.start();
       const auto t0 = sc_core::sc_time_stamp();
-      map = sw::edt_on_fpga(send, recv, ps, g);
+      sw::EdtAccelerator accelerator(send, recv, ps, g.cells.size());
+      map = accelerator.run(g);
       took = (sc_core::sc_time_stamp() - t0).to_seconds();
     } catch (const std::exception& x) {
       error = x.what();
@@ -173,6 +175,72 @@ json cosim_edt_offload(const Platform& kria, const sw::BinaryGrid& g, bool tlast
     throw SimulationFault("simulation fault: the EDT IP's map differs from the software's");
   const auto& runs = kernel->runs();
   return {{"seconds", took}, {"kernel_cycles", runs.empty() ? 0 : runs.front().cycles}, {"cells", g.cells.size()}};
+}
+
+// All the scans on the KV260 with the EDT on the IP, co-simulated: the SLAM runs as the
+// PS program, every distance transform goes through the AXI DMA model to the EDT IP's
+// transaction-level model (cycle-equal to its RTL, see models/edt_ip_model.h) and back,
+// and everything else the SLAM executes is charged to the A53 as it happens.
+json cosim_all_scans(const SlamExperiment& e, const sw::ScanLog& log, size_t max_cells) {
+  const Platform& kria = e.kria;
+  models::Memory mem(0x1000'0000, 8 * max_cells + (1 << 20));
+  models::AxisFifo to_ip("mm2s_to_edt", 1 << 10), from_ip("edt_to_s2mm", size_t(max_cells) + 16);
+  sc_core::sc_event moved;
+  const models::CpuCost cost(kria.cpu);
+  models::CpuClock clock(cost);
+  models::AxiDma dma("axi_dma", kria.axi_dma, mem, to_ip, from_ip, moved, moved);
+  models::EdtIpModel ip("edt_ip", kria.pl_clock_hz, to_ip, from_ip, moved, moved);
+  models::SimulatedPsMmio ps(kria.ps_mmio, clock, dma, mem, mem.base());
+  sw::DmaChannel send(ps, ps, sw::DmaChannel::Direction::mm2s, kria.axi_dma.length_bits);
+  sw::DmaChannel recv(ps, ps, sw::DmaChannel::Direction::s2mm, kria.axi_dma.length_bits);
+  std::string error;
+  double total = 0;
+  uint64_t offloads = 0;
+  models::FunctionThread cpu("cpu", [&] {
+    try {
+      send.start();
+      recv.start();
+      sw::EdtAccelerator accelerator(send, recv, ps, max_cells);
+      sw::SlamParams p = e.slam;
+      sw::Slam* slam_ptr = nullptr;
+      sw::OpMix charged;
+      // What the SLAM has executed and not yet been charged for (all but the EDT, which
+      // the accelerator does).
+      auto charge = [&] {
+        const sw::SlamProfile& q = slam_ptr->profile();
+        sw::OpMix all;
+        for (const sw::OpMix* m : {&q.read_scan, &q.extract_local_map, &q.occupancy_grid, &q.scan_match, &q.map_update}) all += *m;
+        sw::OpMix delta = all;
+        delta.int_alu -= charged.int_alu; delta.branch -= charged.branch; delta.load -= charged.load;
+        delta.store -= charged.store; delta.fadd -= charged.fadd; delta.fmul -= charged.fmul;
+        delta.fdiv -= charged.fdiv; delta.fcmp -= charged.fcmp; delta.fcvt -= charged.fcvt;
+        delta.stream_bytes -= charged.stream_bytes;
+        ps.account(delta);
+        charged = all;
+      };
+      p.edt_offload = [&](const sw::BinaryGrid& g) {
+        charge();
+        return accelerator.run(g);
+      };
+      sw::Slam slam(log.geometry, p);
+      slam_ptr = &slam;
+      const auto t0 = sc_core::sc_time_stamp();
+      for (const auto& s : log.scans) {
+        slam.step(s);
+        charge();
+      }
+      clock.sync();
+      total = (sc_core::sc_time_stamp() - t0).to_seconds();
+      offloads = accelerator.calls();
+    } catch (const std::exception& x) {
+      error = x.what();
+    }
+    sc_core::sc_stop();
+  });
+  sc_core::sc_start(sc_core::sc_time(1e5, sc_core::SC_SEC), sc_core::SC_EXIT_ON_STARVATION);
+  if (!error.empty())
+    throw SimulationFault(fmt::format("simulation fault at t={:.6f} s: {}", sc_core::sc_time_stamp().to_seconds(), error));
+  return {{"total_s", total}, {"offloads", offloads}, {"ip_busy_s", double(ip.busy_cycles()) / kria.pl_clock_hz}};
 }
 
 }  // namespace
@@ -250,6 +318,10 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
   say("EDT offload, co-simulated");
   const json offload = in_children({[&] { return cosim_edt_offload(e.kria, crop, e.tlast_connected); }})[0];
 
+  say("all scans, KV260 + EDT IP, co-simulated");
+  const size_t max_cells = size_t(max_w + 4) * size_t(max_h + 4);
+  const json all_scans = in_children({[&] { return cosim_all_scans(e, log, max_cells); }})[0];
+
   say("AXI DMA");
   const uint64_t scan_words = 400ull * 400ull;  // the document's per-scan EDT2 input
   const json dma = in_children({[&] { return dma_round_trips(e.kria, {e.dma_demo_words, scan_words}); }})[0];
@@ -282,7 +354,8 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
                                          {"kernel_cycles", offload["kernel_cycles"]},
                                          {"model_estimate_s", double(crop.cells.size()) * per_word_s +
                                                                   double(hls::edt_cycles(crop.cells.data(), side, side)) * period},
-                                         {"map_equals_software", true}}}};
+                                         {"map_equals_software", true}}},
+                      {"cosim_all_scans", all_scans}};
   s["figures"] = {{"desktop.sw.total_s", desktop["total_s"]}, {"desktop.sw.edt2_s", desktop["edt2_s"]},
                   {"desktop.sw.edt2_share", desktop["edt2_share"]}, {"kria.sw.total_s", kria["total_s"]},
                   {"kria.sw.edt2_s", kria["edt2_s"]}, {"kria.hls.edt_latency_s", hls_small_s},
@@ -327,6 +400,10 @@ std::string slam_report(const SlamExperiment& e, const json& s) {
   r += fmt::format("- 1000-scan total by the document's method (small-map latency a scan): {:.2f} s.\n",
                    a["total_document_method_s"].get<double>());
   r += fmt::format("- The same with the full-size maps: {:.2f} s.\n", a["total_full_size_s"].get<double>());
+  r += fmt::format("- Co-simulating all the scans (the SLAM as the A53's program, every EDT through the AXI DMA to the IP): "
+                   "{:.2f} s, the IP busy {:.2f} s of it, {} offloads.\n",
+                   a["cosim_all_scans"]["total_s"].get<double>(), a["cosim_all_scans"]["ip_busy_s"].get<double>(),
+                   a["cosim_all_scans"]["offloads"].get<uint64_t>());
   const json& co = a["cosim_offload"];
   r += fmt::format("- Co-simulated offload of a {} crop of a real grid (PS program, AXI DMA, Verilated EDT kernel): "
                    "{:.5f} s against the models' estimate of {:.5f} s; the map equals the software's.\n\n",

@@ -67,6 +67,12 @@ LocalGrid Slam::occupancy_grid(const std::vector<Point2>& pts, double pixel) {
   profile_.occupancy_grid += kGridPoint * pts.size();
   profile_.occupancy_grid += kGridCell * (uint64_t(w) * uint64_t(h));
   if (on_grid_) on_grid_(g.occupied, pixel);
+  ++profile_.edt_calls;
+  profile_.edt_cells += uint64_t(w) * uint64_t(h);
+  if (p_.edt_offload) {
+    g.metric = p_.edt_offload(g.occupied);
+    return g;
+  }
   OpCounter edt_ops;
   switch (p_.edt) {
     case EdtKind::naive: g.metric = edt_naive(g.occupied, p_.max_dist, &edt_ops); break;
@@ -75,8 +81,6 @@ LocalGrid Slam::occupancy_grid(const std::vector<Point2>& pts, double pixel) {
     case EdtKind::exact: g.metric = edt_exact(g.occupied, p_.max_dist, &edt_ops); break;
   }
   profile_.edt += edt_ops.ops;
-  ++profile_.edt_calls;
-  profile_.edt_cells += uint64_t(w) * uint64_t(h);
   return g;
 }
 

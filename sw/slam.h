@@ -34,6 +34,8 @@ struct SlamParams {
   double match_r = 0.00872665;     // rad (0.5 degree), initial rotation step
   int max_iter = 50, max_depth = 3;
   float max_dist = 10;             // EDT clamp, cells
+  // If set, the distance transform runs here (an accelerator) instead of in software.
+  std::function<DistanceMap(const BinaryGrid&)> edt_offload;
   double max_jump = 0.5;           // m: a match this far from the motion prior is rejected
   EdtKind edt = EdtKind::bounded;
 };

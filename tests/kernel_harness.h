@@ -14,6 +14,7 @@ namespace testing_support {
 
 struct KernelResult {
   std::vector<hls::AxisBeat> out;
+  std::vector<uint64_t> out_visible_cycle;  // the cycle from which each output beat was visible
   uint64_t cycles = 0;
 };
 
@@ -49,6 +50,7 @@ inline KernelResult run_rtl(const char* kernel, const std::vector<std::vector<hl
     while (!out.empty() && !(stall_pct && int(rng() % 100) < stall_pct)) {
       auto b = out.pop();
       r.out.push_back({b.data, b.last});
+      r.out_visible_cycle.push_back(b.visible_ps / 10000);
       saw_last |= b.last;
     }
     if (saw_last && k->idle()) break;

@@ -56,6 +56,12 @@ TEST(SlamCli, RunIsDeterministicAndComplete) {
   const auto& co = s["accelerator"]["cosim_offload"];
   EXPECT_TRUE(co["map_equals_software"].get<bool>());
   EXPECT_NEAR(co["seconds"].get<double>(), co["model_estimate_s"].get<double>(), 0.02 * co["model_estimate_s"].get<double>());
+  // Co-simulating every scan (SLAM on the A53, each EDT through the DMA to the IP) gives
+  // the total the per-grid models give.
+  const auto& all = s["accelerator"]["cosim_all_scans"];
+  EXPECT_EQ(all["offloads"].get<uint64_t>(), s["workload"]["edt_calls"].get<uint64_t>());
+  EXPECT_NEAR(all["total_s"].get<double>(), s["accelerator"]["total_full_size_s"].get<double>(),
+              0.02 * s["accelerator"]["total_full_size_s"].get<double>());
 }
 
 TEST(SlamCli, BadConfigIsRefusedWithItsPosition) {
