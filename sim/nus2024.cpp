@@ -292,8 +292,11 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
               {"MapUpdate", seconds(cpu, prof.map_update)}};
     double total = 0;
     for (auto it = f.begin(); it != f.end(); ++it) total += it.value().get<double>();
+    // The algorithm alone: Meijster's exact linear-time EDT in place of the bounded one.
+    const double exact = seconds(cpu, sw::edt_exact_ops(prof.edt_cells));
     return json{{"functions", f}, {"total_s", total}, {"edt2_s", f["euclidean_distance_transform2"]},
-                {"edt2_share", f["euclidean_distance_transform2"].get<double>() / total}};
+                {"edt2_share", f["euclidean_distance_transform2"].get<double>() / total},
+                {"exact_edt_s", exact}, {"total_with_exact_edt_s", total - f["euclidean_distance_transform2"].get<double>() + exact}};
   };
   const json desktop = profile_on(e.desktop), kria = profile_on(e.kria);
 
@@ -389,6 +392,9 @@ std::string slam_report(const SlamExperiment& e, const json& s) {
     r += fmt::format("| {} | {:.2f} | {:.2f} % | {:.2f} | {:.2f} % |\n", it.key(), it.value().get<double>(),
                      100 * it.value().get<double>() / dt, kf[it.key()].get<double>(), 100 * kf[it.key()].get<double>() / kt);
   r += fmt::format("| total | {:.2f} | | {:.2f} | |\n", dt, kt);
+  r += fmt::format("\nWhat the algorithm alone buys: with the exact linear-time EDT (Meijster) in place of the bounded one, "
+                   "the same maps cost {:.2f} s in all on the desktop and {:.2f} s on the KV260's A53, without an "
+                   "accelerator.\n", s["desktop"]["total_with_exact_edt_s"].get<double>(), s["kria"]["total_with_exact_edt_s"].get<double>());
   const json& a = s["accelerator"];
   r += "\n## EDT accelerator on the KV260 (the document's Tables 8-10)\n\n";
   r += fmt::format("- AXI DMA model, PYNQ's demo array: {:.4f} s, {:.3f} ns a word; a 400 x 400 map out and back: {:.5f} s.\n",

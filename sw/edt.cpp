@@ -114,6 +114,8 @@ DistanceMap edt_bounded_counted(const BinaryGrid& g, int32_t max_dist, OpCounter
   return d;
 }
 
+OpMix edt_exact_ops(uint64_t cells) { return kExactCell * cells; }
+
 DistanceMap edt_exact(const BinaryGrid& g, float max_dist, OpCounter* ops) {
   const int64_t m = g.height, n = g.width, inf = m + n;
   std::vector<int64_t> col(size_t(m * n));

@@ -35,6 +35,8 @@ struct DistanceMap {
 DistanceMap edt_naive(const BinaryGrid& g, float max_dist, OpCounter* ops = nullptr);
 DistanceMap edt_bounded(const BinaryGrid& g, int32_t max_dist, OpCounter* ops = nullptr);
 DistanceMap edt_exact(const BinaryGrid& g, float max_dist, OpCounter* ops = nullptr);
+// What edt_exact counts on a grid of `cells` cells (it does the same work for any content).
+OpMix edt_exact_ops(uint64_t cells);
 
 // The bounded form's result and its exact counts, without its work: each window row
 // visits only its occupied cells (kept per row, in order), in the bounded form's raster

@@ -56,6 +56,7 @@ TEST(Edt, CountsFollowTheLoops) {
   // naive: every free cell looks at all 1200 cells (6 integer ops each, plus 2 a cell).
   EXPECT_EQ(naive.ops.int_alu, 2u * 1200u + 6u * free_cells * 1200u);
   EXPECT_EQ(exact.ops.int_alu, 8u * 1200u);
+  EXPECT_TRUE(exact.ops == sw::edt_exact_ops(1200));
 }
 
 TEST(Edt, CountedFormEqualsTheBoundedFormsOutputAndCounts) {

@@ -89,3 +89,20 @@ TEST(SlamCli, MissingTlastIsASimulationFaultNamingS2mm) {
   EXPECT_NE(err.find("S2MM channel busy"), std::string::npos) << err;
   EXPECT_NE(err.find("no TLAST"), std::string::npos) << err;
 }
+
+// Bad scan files: one line naming file and line, exit 2, nothing written.
+TEST(SlamCli, BadScanFileExitsTwoNamingFileAndLine) {
+  const fs::path csv = fs::temp_directory_path() / "cosim-bad-scans.csv";
+  {
+    std::ofstream f(csv);
+    for (int i = 0; i < 1079; ++i) f << (i ? "," : "") << "1.5";
+    f << "\n1.0,2.0\n";
+  }
+  const auto cfg = variant("scans: synthetic ", "scans: " + csv.string() + " ", "slam-bad-csv");
+  const fs::path out = fs::temp_directory_path() / "cosim-slam-bad-csv";
+  fs::remove_all(out);
+  EXPECT_EQ(cosim("run " + cfg + " --out " + out.string()), 2);
+  EXPECT_FALSE(fs::exists(out));
+  const std::string err = slurp(fs::temp_directory_path() / "cosim-slam-stderr.txt");
+  EXPECT_NE(err.find("cosim-bad-scans.csv:2: 2 ranges, expected 1079"), std::string::npos) << err;
+}
