@@ -414,10 +414,17 @@ std::string slam_report(const SlamExperiment& e, const json& s) {
   r += fmt::format("- Co-simulated offload of a {} crop of a real grid (PS program, AXI DMA, Verilated EDT kernel): "
                    "{:.5f} s against the models' estimate of {:.5f} s; the map equals the software's.\n\n",
                    co["grid"].get<std::string>(), co["seconds"].get<double>(), co["model_estimate_s"].get<double>());
-  r += "The document applied its 10 x 10 C/RTL latency to every 400 x 400 scan. Under the default directives "
-       "the bounded EDT visits up to 21 x 21 window cells for each of the map's cells, so the full-size latency "
-       "is that many times larger: the IP as built would not make the KV260 faster than its own A53 software "
-       "until its loops are pipelined and unrolled (the directives of the document's Table 7, not yet modelled).\n";
+  const double bounded_sw = s["kria"]["total_s"].get<double>(), exact_sw = s["kria"]["total_with_exact_edt_s"].get<double>();
+  const double with_ip = a["cosim_all_scans"]["total_s"].get<double>();
+  r += fmt::format(
+      "The document applied its 10 x 10 C/RTL latency to every 400 x 400 scan. Under the default directives the "
+      "bounded EDT visits up to 21 x 21 window cells for each cell of the map, so at full size the IP takes "
+      "{:.2f} s a grid, not {:.4f} s. With it the KV260 goes from {:.0f} s (its A53 running the bounded EDT) to "
+      "{:.0f} s, {:.1f}x faster; the document's estimate was 140 s. The same A53 running the exact linear-time "
+      "EDT instead takes {:.0f} s, so the IP as built is {} the better algorithm in software; its loops would "
+      "need pipelining and unrolling (the directives of the document's Table 7, not yet modelled) to beat it.\n",
+      a["edt_latency_mean_per_grid_s"].get<double>(), a["edt_latency_small_map_s"].get<double>(), bounded_sw, with_ip,
+      bounded_sw / with_ip, exact_sw, with_ip > exact_sw ? "slower than" : "faster than");
   r += "\n## Calibrated parameters\n\n";
   for (const auto& c : s["calibrated_parameters"])
     r += fmt::format("- {}: `{}` = {} fitted to `{}`. {}\n", c["platform"].get<std::string>(), c["parameter"].get<std::string>(),
