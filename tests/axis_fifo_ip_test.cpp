@@ -30,19 +30,8 @@ struct System {
   System() : fifo("fifo", {}, loop, loop, moved, moved), ps({}, clock, fifo, mem, 0) {}
 };
 
-std::string run(System& s, std::function<void(System&)> body) {
-  std::string error;
-  FunctionThread cpu("cpu", [&] {
-    try {
-      body(s);
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-    sc_core::sc_stop();
-  });
-  sc_core::sc_start(sc_core::sc_time(10, sc_core::SC_SEC), sc_core::SC_EXIT_ON_STARVATION);
-  return error;
-}
+// The CPU's program, given the system.
+std::string run(System& s, const std::function<void(System&)>& body) { return run_cpu_program([&] { body(s); }); }
 
 }  // namespace
 

@@ -7,6 +7,9 @@
 
 #include <cstdlib>
 #include <functional>
+#include <string>
+
+#include "models/function_thread.h"
 
 // COSIM_TEST_NO_FORK=1 runs the body in the test's own process instead, to see its
 // failures in full (run one such test at a time then).
@@ -24,3 +27,19 @@ inline void in_own_process(const std::function<void()>& body) {
 }
 
 #define IN_OWN_PROCESS(...) in_own_process([&] { __VA_ARGS__; })
+
+// Runs `body` as the simulated CPU's program (a SystemC thread), stopping the simulation
+// when it returns; gives the message of what it threw, or "".
+inline std::string run_cpu_program(const std::function<void()>& body) {
+  std::string error;
+  models::FunctionThread cpu("cpu", [&] {
+    try {
+      body();
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    sc_core::sc_stop();
+  });
+  sc_core::sc_start(sc_core::sc_time(10, sc_core::SC_SEC), sc_core::SC_EXIT_ON_STARVATION);
+  return error;
+}
