@@ -43,6 +43,16 @@ foreach(kernel og pf bs edt)
   target_compile_options(vk_${kernel} PRIVATE -O2 -w)
   set_target_properties(vk_${kernel} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endforeach()
+# The EDT kernel under Table 7's unroll and partition directives: its own configuration.
+add_library(vk_edt_u8 STATIC)
+verilate(vk_edt_u8
+  SOURCES rtl/edt_kernel.sv
+  TOP_MODULE edt_kernel
+  PREFIX Vedt_kernel_u8
+  INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl
+  TRACE_FST
+  VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall -Wno-UNUSEDSIGNAL -GUNROLL=8)
+target_compile_options(vk_edt_u8 PRIVATE -O2 -w)
 
 # --- sw/: the ARM-side application (no SystemC) ---------------------------------------
 file(GLOB SW_SOURCES CONFIGURE_DEPENDS sw/*.cpp)
@@ -53,7 +63,7 @@ target_link_libraries(cosim_sw PUBLIC fmt::fmt)
 file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS models/*.cpp)
 add_library(cosim_models STATIC ${MODEL_SOURCES})
 target_link_libraries(cosim_models PUBLIC cosim_sw cosim_hls PkgConfig::SYSTEMC
-                      vk_og vk_pf vk_bs vk_edt fmt::fmt)
+                      vk_og vk_pf vk_bs vk_edt vk_edt_u8 fmt::fmt)
 
 # --- sim/: assembly from config, reports, the cosim CLI --------------------------------
 file(GLOB SIM_SOURCES CONFIGURE_DEPENDS sim/*.cpp)
@@ -95,4 +105,6 @@ if(YOSYS)
     add_test(NAME Rtl.ElaboratesCleanlyInYosys.${kernel} COMMAND ${YOSYS} -q -p "${read}; proc; check -assert")
     set_tests_properties(Rtl.ElaboratesCleanlyInYosys.${kernel} PROPERTIES LABELS slow)
   endforeach()
+  add_test(NAME Rtl.ReadByYosys.edt_unroll8 COMMAND ${YOSYS} -q -p
+           "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl ${CMAKE_SOURCE_DIR}/rtl/edt_kernel.sv; chparam -set UNROLL 8 edt_kernel; hierarchy -check -top edt_kernel")
 endif()

@@ -17,7 +17,7 @@ struct SqrtRom {
 const SqrtRom kSqrt;
 }  // namespace
 
-KernelRun edt(axis& in, axis& out) {
+KernelRun edt(axis& in, axis& out, int unroll) {
   const Schedule& S = kSchedule;
   static bool grid[kEdtMaxSide * kEdtMaxSide];
   KernelRun run;
@@ -49,9 +49,12 @@ CELLS:
       for (int32_t j = std::max(0, y - kEdtMaxDist); j <= std::min(h - 1, y + kEdtMaxDist); ++j) {
         run.cycles += S.edt_window_row;
       WINDOW_COLS:
-        for (int32_t i = std::max(0, x - kEdtMaxDist); i <= std::min(w - 1, x + kEdtMaxDist); ++i) {
-          const int32_t dx = x - i, dy = y - j, sq = dx * dx + dy * dy;
-          if (grid[j * kEdtMaxSide + i] && sq < best) best = sq;
+        for (int32_t i0 = std::max(0, x - kEdtMaxDist); i0 <= std::min(w - 1, x + kEdtMaxDist); i0 += unroll) {
+        UNROLLED:
+          for (int32_t i = i0; i < i0 + unroll && i <= std::min(w - 1, x + kEdtMaxDist); ++i) {
+            const int32_t dx = x - i, dy = y - j, sq = dx * dx + dy * dy;
+            if (grid[j * kEdtMaxSide + i] && sq < best) best = sq;
+          }
           run.cycles += S.edt_window_cell;
         }
       }
@@ -66,7 +69,7 @@ CELLS:
 
 namespace hls {
 
-uint64_t edt_cycles(const uint8_t* cells, int32_t w, int32_t h) {
+uint64_t edt_cycles(const uint8_t* cells, int32_t w, int32_t h, int unroll) {
   const Schedule& S = kSchedule;
   uint64_t cycles = uint64_t(S.edt_config) + uint64_t(S.edt_load) * uint64_t(w) * uint64_t(h) +
                     uint64_t(S.edt_row) * uint64_t(h);
@@ -78,8 +81,9 @@ uint64_t edt_cycles(const uint8_t* cells, int32_t w, int32_t h) {
         continue;
       }
       const int32_t cols = std::min(w - 1, x + kEdtMaxDist) - std::max(0, x - kEdtMaxDist) + 1;
+      const uint64_t groups = uint64_t((cols + unroll - 1) / unroll);
       cycles += uint64_t(S.edt_cell_free) + uint64_t(S.edt_window_row) * uint64_t(rows) +
-                uint64_t(S.edt_window_cell) * uint64_t(rows) * uint64_t(cols);
+                uint64_t(S.edt_window_cell) * uint64_t(rows) * groups;
     }
   }
   return cycles;

@@ -11,9 +11,9 @@
 namespace models {
 
 EdtIpModel::EdtIpModel(sc_core::sc_module_name name, double clock_hz, AxisFifo& in, AxisFifo& out,
-                       sc_core::sc_event& data_moved, sc_core::sc_event& more_data)
+                       sc_core::sc_event& data_moved, sc_core::sc_event& more_data, int unroll)
     : sc_module(name), period_ps_(static_cast<uint64_t>(std::llround(1e12 / clock_hz))), in_(in), out_(out),
-      data_moved_(data_moved), more_data_(more_data) {
+      data_moved_(data_moved), more_data_(more_data), unroll_(unroll) {
   SC_THREAD(run);
 }
 
@@ -52,8 +52,9 @@ void EdtIpModel::run() {
           cell = uint64_t(S.edt_cell_occupied);
         } else {
           const int32_t cols = std::min(w - 1, x + hls::kEdtMaxDist) - std::max(0, x - hls::kEdtMaxDist) + 1;
+          const uint64_t groups = uint64_t((cols + unroll_ - 1) / unroll_);
           cell = uint64_t(S.edt_cell_free) + uint64_t(S.edt_window_row) * uint64_t(rows) +
-                 uint64_t(S.edt_window_cell) * uint64_t(rows) * uint64_t(cols);
+                 uint64_t(S.edt_window_cell) * uint64_t(rows) * groups;
         }
         // The write is the cell's second-to-last state (S_OUT, or S_DECIDE for an occupied
         // cell); its loop state follows.

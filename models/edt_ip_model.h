@@ -15,8 +15,9 @@ class EdtIpModel : public sc_core::sc_module {
  public:
   SC_HAS_PROCESS(EdtIpModel);
   // out must be deep enough for a whole map: the model does not stall on it.
+  // unroll: the kernel's UNROLL directive (rtl/edt_kernel.sv), a power of two.
   EdtIpModel(sc_core::sc_module_name name, double clock_hz, AxisFifo& in, AxisFifo& out,
-             sc_core::sc_event& data_moved, sc_core::sc_event& more_data);
+             sc_core::sc_event& data_moved, sc_core::sc_event& more_data, int unroll = 1);
   uint64_t runs() const { return runs_; }
   uint64_t busy_cycles() const { return busy_cycles_; }
 
@@ -28,6 +29,7 @@ class EdtIpModel : public sc_core::sc_module {
   sc_core::sc_event& data_moved_;
   sc_core::sc_event& more_data_;
   uint64_t runs_ = 0, busy_cycles_ = 0;
+  int unroll_;
 };
 
 }  // namespace models

@@ -7,6 +7,7 @@
 
 #include "Vbs_kernel.h"
 #include "Vedt_kernel.h"
+#include "Vedt_kernel_u8.h"
 #include "Vog_kernel.h"
 #include "Vpf_kernel.h"
 
@@ -178,6 +179,10 @@ std::unique_ptr<StreamKernel> make_kernel(const std::string& name) {
     return std::make_unique<VerilatedKernel<Vedt_kernel>>(
         "edt", std::vector<Pins (*)(Vedt_kernel&)>{COSIM_SLAVE(Vedt_kernel, s_axis)},
         COSIM_MASTER(Vedt_kernel, m_axis));
+  if (name == "edt_u8")
+    return std::make_unique<VerilatedKernel<Vedt_kernel_u8>>(
+        "edt_u8", std::vector<Pins (*)(Vedt_kernel_u8&)>{COSIM_SLAVE(Vedt_kernel_u8, s_axis)},
+        COSIM_MASTER(Vedt_kernel_u8, m_axis));
   throw std::invalid_argument("no kernel named " + name);
 }
 

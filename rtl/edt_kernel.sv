@@ -4,7 +4,11 @@
 // MAX_DIST cells streams out as a float, TLAST on the last cell.
 module edt_kernel #(
   parameter int SIDE_LOG2 = 9,  // grid array of 2^SIDE_LOG2 per side (hls::kEdtMaxSide)
-  parameter int MAX_DIST = 10   // hls::kEdtMaxDist; the ROM below is for 10
+  parameter int MAX_DIST = 10,  // hls::kEdtMaxDist; the ROM below is for 10
+  // Table 7's LOOP UNROLL on the window's columns with ARRAY_PARTITION cyclic by the same
+  // factor: UNROLL banks, bank b holding the columns x with x % UNROLL == b, so one
+  // iteration reads UNROLL consecutive window cells at once. A power of two.
+  parameter int UNROLL = 1
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -19,6 +23,7 @@ module edt_kernel #(
   output logic        idle_o
 );
   localparam int CELLS = 1 << (2 * SIDE_LOG2);
+  localparam int BANK_CELLS = CELLS / UNROLL;
   localparam int LIMIT = MAX_DIST * MAX_DIST;
   localparam logic [31:0] MAX_DIST_F = 32'h41200000;  // 10.0f
 
@@ -139,10 +144,18 @@ module edt_kernel #(
   logic [31:0] w_q, h_q;
   logic [SIDE_LOG2-1:0] x_q, y_q, i_q, j_q, i0_q, i1_q, j1_q;
   logic [7:0] best_q;      // squared distance, < LIMIT or LIMIT
-  logic [8:0] sq_q;
+  logic [8:0] sq_q [UNROLL];
+  logic hit_q [UNROLL];    // the cell is occupied and inside the window
   logic bit_q;
   logic [31:0] out_q;
-  logic grid_mem [CELLS];
+  logic grid_mem [UNROLL][BANK_CELLS];
+
+  function automatic int bank_of(input int x);
+    bank_of = x % UNROLL;
+  endfunction
+  function automatic int index_of(input int y, input int x);
+    index_of = y * ((1 << SIDE_LOG2) / UNROLL) + x / UNROLL;
+  endfunction
 
   wire in_hs = s_axis_tvalid_i && s_axis_tready_o;
   wire out_hs = m_axis_tvalid_o && m_axis_tready_i;
@@ -164,21 +177,42 @@ module edt_kernel #(
     idle_o = (state_q == S_CFG) && !cfg_idx_q;
   end
 
+  // Window columns of this iteration, one a bank: bank b reads the column of the group
+  // i_q .. i_q+UNROLL-1 that falls in it.
+  // The column of the group starting at i that falls in bank b.
+  function automatic int column_of(input int b, input int i);
+    column_of = i + ((b - i) % UNROLL + UNROLL) % UNROLL;
+  endfunction
+  function automatic logic [8:0] squared(input int x, input int col, input int y, input int j);
+    squared = 9'((x - col) * (x - col) + (y - j) * (y - j));
+  endfunction
+
   always_ff @(posedge clk_i) begin
-    if (state_q == S_LOAD && in_hs) grid_mem[{y_q, x_q}] <= s_axis_tdata_i != 0;
-    if (state_q == S_SELF) bit_q <= grid_mem[{y_q, x_q}];
-    if (state_q == S_WRD) bit_q <= grid_mem[{j_q, i_q}];
+    if (state_q == S_LOAD && in_hs) grid_mem[bank_of(32'(x_q))][index_of(32'(y_q), 32'(x_q))] <= s_axis_tdata_i != 0;
+    if (state_q == S_SELF) bit_q <= grid_mem[bank_of(32'(x_q))][index_of(32'(y_q), 32'(x_q))];
+    if (state_q == S_WRD)
+      for (int b = 0; b < UNROLL; b++) begin
+        hit_q[b] <= (column_of(b, 32'(i_q)) <= 32'(i1_q)) && grid_mem[b][index_of(32'(j_q), column_of(b, 32'(i_q)))];
+        sq_q[b] <= squared(32'(x_q), column_of(b, 32'(i_q)), 32'(y_q), 32'(j_q));
+      end
+  end
+
+  // The smallest squared distance among this iteration's occupied cells (LIMIT if none),
+  // chained behind the reads.
+  logic [8:0] group_min;
+  always_comb begin
+    group_min = 9'(LIMIT);
+    for (int b = 0; b < UNROLL; b++)
+      if (hit_q[b] && sq_q[b] < group_min) group_min = sq_q[b];
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
-    logic [SIDE_LOG2:0] dx, dy;
     if (!rst_ni) begin
       state_q <= S_CFG;
       cfg_idx_q <= 1'b0;
       {w_q, h_q, out_q} <= '0;
       {x_q, y_q, i_q, j_q, i0_q, i1_q, j1_q} <= '0;
       best_q <= '0;
-      sq_q <= '0;
     end else begin
       unique case (state_q)
         S_CFG: if (in_hs) begin
@@ -223,22 +257,17 @@ module edt_kernel #(
           i_q <= i0_q;
           state_q <= S_WRD;
         end
-        S_WRD: begin  // the bit is read while dx*dx + dy*dy is formed
-          dx = (x_q > i_q) ? {1'b0, x_q - i_q} : {1'b0, i_q - x_q};
-          dy = (y_q > j_q) ? {1'b0, y_q - j_q} : {1'b0, j_q - y_q};
-          sq_q <= 9'(dx * dx + dy * dy);
-          state_q <= S_WUPD;
-        end
+        S_WRD: state_q <= S_WUPD;  // the bits are read while their squares are formed
         S_WUPD: begin
-          if (bit_q && {1'b0, sq_q} < {2'b0, best_q}) best_q <= sq_q[7:0];
-          if (i_q == i1_q) begin
+          if (group_min < {1'b0, best_q}) best_q <= group_min[7:0];
+          if (32'(i_q) + UNROLL > 32'(i1_q)) begin
             if (j_q == j1_q) state_q <= S_ROM;
             else begin
               j_q <= j_q + 1;
               state_q <= S_WROW;
             end
           end else begin
-            i_q <= i_q + 1;
+            i_q <= i_q + SIDE_LOG2'(UNROLL);
             state_q <= S_WRD;
           end
         end

@@ -82,6 +82,9 @@ SlamExperiment load_slam_experiment(const std::string& file) {
     e.hls_map_side = static_cast<int>(h.integer("hls_map_side", 1, hls::kEdtMaxSide, 10));
     e.cosim_grid_side = static_cast<int>(h.integer("cosim_grid_side", 4, hls::kEdtMaxSide, 120));
     e.tlast_connected = h.choice("tlast", {"connected", "unconnected"}, "connected") == "connected";
+    e.unroll = static_cast<int>(h.integer("unroll", 1, 8, 1));
+    if (e.unroll != 1 && e.unroll != 8)
+      h.fail(YAML::Node(), "unroll", "the EDT kernel is built for UNROLL 1 (default directives) or 8");
     h.finish();
   }
   root.finish();
@@ -181,7 +184,7 @@ json cosim_edt_offload(const Platform& kria, const sw::BinaryGrid& g, bool tlast
 // PS program, every distance transform goes through the AXI DMA model to the EDT IP's
 // transaction-level model (cycle-equal to its RTL, see models/edt_ip_model.h) and back,
 // and everything else the SLAM executes is charged to the A53 as it happens.
-json cosim_all_scans(const SlamExperiment& e, const sw::ScanLog& log, size_t max_cells) {
+json cosim_all_scans(const SlamExperiment& e, const sw::ScanLog& log, size_t max_cells, int unroll) {
   const Platform& kria = e.kria;
   models::Memory mem(0x1000'0000, 8 * max_cells + (1 << 20));
   models::AxisFifo to_ip("mm2s_to_edt", 1 << 10), from_ip("edt_to_s2mm", size_t(max_cells) + 16);
@@ -189,7 +192,7 @@ json cosim_all_scans(const SlamExperiment& e, const sw::ScanLog& log, size_t max
   const models::CpuCost cost(kria.cpu);
   models::CpuClock clock(cost);
   models::AxiDma dma("axi_dma", kria.axi_dma, mem, to_ip, from_ip, moved, moved);
-  models::EdtIpModel ip("edt_ip", kria.pl_clock_hz, to_ip, from_ip, moved, moved);
+  models::EdtIpModel ip("edt_ip", kria.pl_clock_hz, to_ip, from_ip, moved, moved, unroll);
   models::SimulatedPsMmio ps(kria.ps_mmio, clock, dma, mem, mem.base());
   sw::DmaChannel send(ps, ps, sw::DmaChannel::Direction::mm2s, kria.axi_dma.length_bits);
   sw::DmaChannel recv(ps, ps, sw::DmaChannel::Direction::s2mm, kria.axi_dma.length_bits);
@@ -323,7 +326,10 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
 
   say("all scans, KV260 + EDT IP, co-simulated");
   const size_t max_cells = size_t(max_w + 4) * size_t(max_h + 4);
-  const json all_scans = in_children({[&] { return cosim_all_scans(e, log, max_cells); }})[0];
+  const auto all = in_children({[&] { return cosim_all_scans(e, log, max_cells, e.unroll); },
+                                [&] { return cosim_all_scans(e, log, max_cells, 8); }});
+  const json& all_scans = all[0];
+  const json& all_scans_unrolled = all[1];
 
   say("AXI DMA");
   const uint64_t scan_words = 400ull * 400ull;  // the document's per-scan EDT2 input
@@ -358,7 +364,7 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
                                          {"model_estimate_s", double(crop.cells.size()) * per_word_s +
                                                                   double(hls::edt_cycles(crop.cells.data(), side, side)) * period},
                                          {"map_equals_software", true}}},
-                      {"cosim_all_scans", all_scans}};
+                      {"cosim_all_scans", all_scans}, {"cosim_all_scans_unroll8", all_scans_unrolled}};
   s["figures"] = {{"desktop.sw.total_s", desktop["total_s"]}, {"desktop.sw.edt2_s", desktop["edt2_s"]},
                   {"desktop.sw.edt2_share", desktop["edt2_share"]}, {"kria.sw.total_s", kria["total_s"]},
                   {"kria.sw.edt2_s", kria["edt2_s"]}, {"kria.hls.edt_latency_s", hls_small_s},
@@ -416,15 +422,18 @@ std::string slam_report(const SlamExperiment& e, const json& s) {
                    co["grid"].get<std::string>(), co["seconds"].get<double>(), co["model_estimate_s"].get<double>());
   const double bounded_sw = s["kria"]["total_s"].get<double>(), exact_sw = s["kria"]["total_with_exact_edt_s"].get<double>();
   const double with_ip = a["cosim_all_scans"]["total_s"].get<double>();
+  const double with_unrolled = a["cosim_all_scans_unroll8"]["total_s"].get<double>();
   r += fmt::format(
       "The document applied its 10 x 10 C/RTL latency to every 400 x 400 scan. Under the default directives the "
       "bounded EDT visits up to 21 x 21 window cells for each cell of the map, so at full size the IP takes "
       "{:.2f} s a grid, not {:.4f} s. With it the KV260 goes from {:.0f} s (its A53 running the bounded EDT) to "
       "{:.0f} s, {:.1f}x faster; the document's estimate was 140 s. The same A53 running the exact linear-time "
       "EDT instead takes {:.0f} s, so the IP as built is {} the better algorithm in software; its loops would "
-      "need pipelining and unrolling (the directives of the document's Table 7, not yet modelled) to beat it.\n",
+      "need more parallelism to beat it. With the window's columns unrolled by 8 on a grid partitioned cyclic 8 "
+      "(two of the directives of the document's Table 7, in rtl/edt_kernel.sv's UNROLL), the co-simulated KV260 "
+      "takes {:.0f} s.\n",
       a["edt_latency_mean_per_grid_s"].get<double>(), a["edt_latency_small_map_s"].get<double>(), bounded_sw, with_ip,
-      bounded_sw / with_ip, exact_sw, with_ip > exact_sw ? "slower than" : "faster than");
+      bounded_sw / with_ip, exact_sw, with_ip > exact_sw ? "slower than" : "faster than", with_unrolled);
   r += "\n## Calibrated parameters\n\n";
   for (const auto& c : s["calibrated_parameters"])
     r += fmt::format("- {}: `{}` = {} fitted to `{}`. {}\n", c["platform"].get<std::string>(), c["parameter"].get<std::string>(),

@@ -22,6 +22,7 @@ struct SlamExperiment {
   int hls_map_side = 10;                        // the document's C/RTL co-simulation map
   int cosim_grid_side = 120;  // a crop of a real grid, offloaded through the co-simulation
   bool tlast_connected = true;  // false: the document's Figure 15 failure
+  int unroll = 1;               // the EDT IP's UNROLL (Table 7); the report adds 8 beside it
 };
 
 // True if the YAML file declares `kind: slam`.

@@ -11,19 +11,19 @@
 
 using namespace testing_support;
 
-TEST(EdtIpModel, BeatsAndCyclesEqualTheRtl) {
-  IN_OWN_PROCESS({
+namespace {
+void compare_with_rtl(int unroll) {
     std::mt19937_64 rng(31);
     std::bernoulli_distribution occ(0.05);
     const int w = 24, h = 17;
     std::vector<uint32_t> input{uint32_t(w), uint32_t(h)};
     for (int k = 0; k < w * h; ++k) input.push_back(occ(rng));
-    const auto rtl = run_rtl("edt", {words(input)});
+    const auto rtl = run_rtl(unroll == 1 ? "edt" : "edt_u8", {words(input)});
     ASSERT_EQ(rtl.out.size(), size_t(w * h));
 
     models::AxisFifo in("in", 1 << 16), out("out", 1 << 16);
     sc_core::sc_event moved;
-    models::EdtIpModel model("edt", 100e6, in, out, moved, moved);
+    models::EdtIpModel model("edt", 100e6, in, out, moved, moved, unroll);
     for (uint32_t v : input) in.push({v, false, 0});
     sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_SEC), sc_core::SC_EXIT_ON_STARVATION);
     ASSERT_EQ(out.size(), rtl.out.size());
@@ -34,5 +34,8 @@ TEST(EdtIpModel, BeatsAndCyclesEqualTheRtl) {
       ASSERT_EQ(b.visible_ps / 10000, rtl.out_visible_cycle[k]) << "beat " << k;
     }
     EXPECT_EQ(model.busy_cycles(), rtl.cycles);
-  });
 }
+}  // namespace
+
+TEST(EdtIpModel, BeatsAndCyclesEqualTheRtl) { IN_OWN_PROCESS({ compare_with_rtl(1); }); }
+TEST(EdtIpModel, BeatsAndCyclesEqualTheUnrolledRtl) { IN_OWN_PROCESS({ compare_with_rtl(8); }); }

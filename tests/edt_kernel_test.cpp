@@ -27,17 +27,17 @@ std::vector<uint32_t> edt_input(const sw::BinaryGrid& g) {
   return w;
 }
 
-void check(const sw::BinaryGrid& g, int stall = 0) {
+void check(const sw::BinaryGrid& g, int stall = 0, int unroll = 1) {
   hls::axis in, out;
   for (auto b : words(edt_input(g))) in.write(b);
-  const auto golden = hls::edt(in, out);
+  const auto golden = hls::edt(in, out, unroll);
   const auto beats = out.drain();
   ASSERT_EQ(beats.size(), g.cells.size());
   // The golden model computes the software's bounded EDT.
   const auto sw_map = sw::edt_bounded(g, hls::kEdtMaxDist);
   for (size_t k = 0; k < beats.size(); ++k) ASSERT_EQ(beats[k].data, fbits(sw_map.cells[k])) << "cell " << k;
   EXPECT_TRUE(beats.back().last);
-  const auto rtl = run_rtl("edt", {words(edt_input(g))}, stall, 3);
+  const auto rtl = run_rtl(unroll == 1 ? "edt" : "edt_u8", {words(edt_input(g))}, stall, 3);
   ASSERT_EQ(rtl.out.size(), beats.size());
   for (size_t k = 0; k < beats.size(); ++k) {
     ASSERT_EQ(rtl.out[k].data, beats[k].data) << "cell " << k;
@@ -81,5 +81,19 @@ TEST(EdtKernel, ScheduleFormulaEqualsTheKernelsCount) {
     hls::axis in, out;
     for (auto b : words(edt_input(g))) in.write(b);
     EXPECT_EQ(hls::edt_cycles(g.cells.data(), g.width, g.height), hls::edt(in, out).cycles) << w << "x" << h;
+  }
+}
+
+// Table 7's unroll and partition directives: eight window cells an iteration.
+TEST(EdtKernel, UnrolledByEightWithPartitionedGrid) {
+  check(random_grid(10, 10, 0.1, 41), 0, 8);
+  check(random_grid(64, 48, 0.01, 42), 0, 8);
+  check(random_grid(23, 31, 0.05, 43), 0, 8);  // widths that are not a multiple of 8
+  check(random_grid(30, 20, 0.02, 44), 30, 8);
+  for (auto [w, h, seed] : std::vector<std::tuple<int, int, int>>{{10, 10, 45}, {37, 29, 46}}) {
+    const auto g = random_grid(w, h, 0.03, uint64_t(seed));
+    hls::axis in, out;
+    for (auto b : words(edt_input(g))) in.write(b);
+    EXPECT_EQ(hls::edt_cycles(g.cells.data(), g.width, g.height, 8), hls::edt(in, out, 8).cycles);
   }
 }

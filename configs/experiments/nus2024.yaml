@@ -22,3 +22,4 @@ accelerator:
   hls_map_side: 10            # the document's C/RTL co-simulation map
   cosim_grid_side: 120        # a crop of a real grid offloaded through the co-simulation
   tlast: connected            # unconnected: the document's Figure 15 failure (exit 3)
+  unroll: 1                   # the EDT IP's UNROLL: 1 (default directives) or 8 (Table 7)
