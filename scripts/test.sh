@@ -5,3 +5,5 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)" -LE slow
+# The regression of kernel cycles and modelled times against results/baselines/.
+./build/cosim check --junit build/cosim-check.xml

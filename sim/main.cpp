@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "sim/check.h"
 #include "sim/experiment.h"
 #include "sim/report.h"
 #include "sw/accelerated.h"
@@ -29,6 +30,12 @@ int sc_main(int argc, char** argv) {
   auto* rep = app.add_subcommand("reproduce", "reproduce a paper's published figures");
   rep->add_option("--out", out, "output directory (figures.json, REPRODUCTION.md)")->required();
   rep->add_option("--paper", paper, "cabanes2019 (ZedBoard segmentation) or nus2024 (SLAM on the KV260)");
+  sim::CheckOptions check_opts;
+  check_opts.baselines_dir = std::string(COSIM_SOURCE_DIR) + "/results/baselines";
+  auto* chk = app.add_subcommand("check", "regress kernel cycles (exact) and modelled times against results/baselines/");
+  chk->add_flag("--update", check_opts.update, "rewrite the baselines with this build's values");
+  chk->add_option("--baselines", check_opts.baselines_dir, "directory with baselines.yaml");
+  chk->add_option("--junit", check_opts.junit_path, "also write the comparison as JUnit XML");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -40,6 +47,7 @@ int sc_main(int argc, char** argv) {
   opts.trace_path = trace;
   opts.progress = ::isatty(2);
   try {
+    if (*chk) return sim::check(check_opts);
     if (*run && sim::is_slam_experiment(config)) {
       const sim::SlamExperiment e = sim::load_slam_experiment(config);
       sim::write_slam_run(out, e, opts);
