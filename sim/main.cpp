@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "sim/check.h"
+#include "sim/lidar_server.h"
 #include "sim/experiment.h"
 #include "sim/report.h"
 #include "sw/accelerated.h"
@@ -30,6 +31,12 @@ int sc_main(int argc, char** argv) {
   auto* rep = app.add_subcommand("reproduce", "reproduce a paper's published figures");
   rep->add_option("--out", out, "output directory (figures.json, REPRODUCTION.md)")->required();
   rep->add_option("--paper", paper, "cabanes2019 (ZedBoard segmentation) or nus2024 (SLAM on the KV260)");
+  sim::LidarServerOptions lidar;
+  auto* srv = app.add_subcommand("lidar-server", "serve LIDAR scans over HTTP, as the NUS document's simulator does");
+  srv->add_option("--port", lidar.port, "TCP port (default 8080; 0 picks a free one)");
+  srv->add_option("--bind", lidar.bind, "address to listen on (default 127.0.0.1)");
+  srv->add_option("--dataset", lidar.dataset, "CSV (a scan a row) or CARMEN .log; default: the synthetic museum");
+  srv->add_option("--pace", lidar.pace_hz, "serve scan k no sooner than k / RATE s after start (the sensor's 10 Hz)");
   sim::CheckOptions check_opts;
   check_opts.baselines_dir = std::string(COSIM_SOURCE_DIR) + "/results/baselines";
   auto* chk = app.add_subcommand("check", "regress kernel cycles (exact) and modelled times against results/baselines/");
@@ -48,6 +55,7 @@ int sc_main(int argc, char** argv) {
   opts.progress = ::isatty(2);
   try {
     if (*chk) return sim::check(check_opts);
+    if (*srv) return sim::run_lidar_server(lidar);
     if (*run && sim::is_slam_experiment(config)) {
       const sim::SlamExperiment e = sim::load_slam_experiment(config);
       sim::write_slam_run(out, e, opts);
