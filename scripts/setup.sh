@@ -12,6 +12,7 @@ packages=(
   nlohmann-json3-dev   # summary.json / figures.json
   libstb-dev           # stb_image_write: the SLAM map and trajectory as PNG
   libcpp-httplib-dev   # the LIDAR simulator server (HTTP)
+  wrk                  # its load benchmark (scripts/bench_lidar_server.sh)
   yosys                # checks the RTL stays synthesizable (and, later, resources)
   gtkwave              # opens --trace waves; its fst2vcd lets the tests read them
 )

@@ -37,6 +37,14 @@ int run_lidar_server(const LidarServerOptions& o) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
   httplib::Server server;
+  // A keep-alive connection holds a worker thread: the default pool (a few threads) would
+  // make all but a few of many clients wait. 128 threads serve wrk's 64 connections and
+  // then some; they mostly sleep in a socket read.
+  server.new_task_queue = [] { return new httplib::ThreadPool(128); };
+  // No Nagle: a 6 kB answer would otherwise wait on the client's delayed ACK (about
+  // 40 ms a request); and keep-alive connections are kept for many requests.
+  server.set_tcp_nodelay(true);
+  server.set_keep_alive_max_count(100000);
   server.set_read_timeout(5, 0);   // a slow or half-closed client loses its slot, not the server
   server.set_write_timeout(5, 0);
   server.set_payload_max_length(1 << 16);
