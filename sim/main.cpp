@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "sim/check.h"
+#include "sim/edge.h"
 #include "sim/lidar_server.h"
 #include "sim/experiment.h"
 #include "sim/report.h"
@@ -37,6 +38,16 @@ int sc_main(int argc, char** argv) {
   srv->add_option("--bind", lidar.bind, "address to listen on (default 127.0.0.1)");
   srv->add_option("--dataset", lidar.dataset, "CSV (a scan a row) or CARMEN .log; default: the synthetic museum");
   srv->add_option("--pace", lidar.pace_hz, "serve scan k no sooner than k / RATE s after start (the sensor's 10 Hz)");
+  sim::EdgeServerOptions edge_opts;
+  auto* edge_srv = app.add_subcommand("edge-server", "run the SLAM for scans POSTed to /scan?param=N, answer the pose");
+  edge_srv->add_option("--port", edge_opts.port, "TCP port (default 8081; 0 picks a free one)");
+  edge_srv->add_option("--bind", edge_opts.bind, "address to listen on (default 127.0.0.1)");
+  sim::Esp32ClientOptions esp;
+  auto* esp_cli = app.add_subcommand("esp32-client", "the ESP32's loop: scans from the LIDAR server to the edge, poses back");
+  esp_cli->add_option("--lidar", esp.lidar, "LIDAR server URL");
+  esp_cli->add_option("--edge", esp.edge, "edge server URL");
+  esp_cli->add_option("--first", esp.first, "first scan number (default 1)");
+  esp_cli->add_option("--scans", esp.scans, "how many scans (default 1000)");
   sim::CheckOptions check_opts;
   check_opts.baselines_dir = std::string(COSIM_SOURCE_DIR) + "/results/baselines";
   auto* chk = app.add_subcommand("check", "regress kernel cycles (exact) and modelled times against results/baselines/");
@@ -56,6 +67,8 @@ int sc_main(int argc, char** argv) {
   try {
     if (*chk) return sim::check(check_opts);
     if (*srv) return sim::run_lidar_server(lidar);
+    if (*edge_srv) return sim::run_edge_server(edge_opts);
+    if (*esp_cli) return sim::run_esp32_client(esp);
     if (*run && sim::is_slam_experiment(config)) {
       const sim::SlamExperiment e = sim::load_slam_experiment(config);
       sim::write_slam_run(out, e, opts);
