@@ -85,6 +85,21 @@ Platform load_platform(const std::string& file) {
     p.axi_dma.setup_s = d.param("setup_us", 0, 1e6).value * 1e-6;
     d.finish();
   }
+  if (root.has("wifi")) {
+    Section w = root.section("wifi");
+    p.has_wifi = true;
+    p.wifi_bytes_per_s = w.param("throughput_mbit_s", 0.001, 1e5).value * 1e6 / 8;
+    p.wifi_request_s = w.param("request_latency_ms", 0, 1e6).value * 1e-3;
+    w.finish();
+  }
+  p.memory_kb = root.number("memory_kb", 0, 1e9, 0);
+  p.power_mw = root.number("power_mw", 0, 1e7, 0);
+  if (root.has("cost")) {
+    Section c = root.section("cost");
+    p.cost = c.number("value", 0, 1e9);
+    p.currency = c.text("currency");
+    c.finish();
+  }
   if (root.has("ps_mmio")) {
     Section m = root.section("ps_mmio");
     p.ps_mmio.register_access_s = m.param("register_access_ns", 0, 1e6).value * 1e-9;

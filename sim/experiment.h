@@ -31,6 +31,10 @@ struct Platform {
   models::XillybusParams xillybus;
   models::AxiDmaParams axi_dma;
   models::PsMmioParams ps_mmio;
+  bool has_wifi = false;
+  double wifi_bytes_per_s = 0, wifi_request_s = 0;
+  double memory_kb = 0, power_mw = 0, cost = 0;
+  std::string currency;
   nlohmann::json device;  // PL resources available
   std::vector<Param> params;
 };

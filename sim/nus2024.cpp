@@ -8,6 +8,7 @@
 #include <systemc>
 
 #include "hls/edt.h"
+#include "sim/lidar_server.h"
 #include "sim/images.h"
 #include "models/axi_dma.h"
 #include "models/edt_ip_model.h"
@@ -50,6 +51,8 @@ SlamExperiment load_slam_experiment(const std::string& file) {
     };
     e.desktop = load_platform(path_of("desktop"));
     e.kria = load_platform(path_of("kria"));
+    e.esp32 = load_platform(path_of("esp32"));
+    if (!e.esp32.has_wifi) p.fail(YAML::Node(), "esp32", "the ESP32 platform needs a wifi section");
     p.finish();
     if (!e.kria.has_axi_dma) root.fail(YAML::Node(), "platforms.kria", "the KV260 platform needs an axi_dma section");
   }
@@ -246,6 +249,49 @@ json cosim_all_scans(const SlamExperiment& e, const sw::ScanLog& log, size_t max
   return {{"total_s", total}, {"offloads", offloads}, {"ip_busy_s", double(ip.busy_cycles()) / kria.pl_clock_hz}};
 }
 
+// The ESP32-S3 + edge exchange, co-simulated: for each scan the ESP32 GETs it over Wi-Fi
+// (its text), parses it (its own work, on the LX7 cost model), POSTs it to the edge, whose
+// SLAM step costs what that scan cost on the desktop, and takes the pose back.
+json cosim_esp32(const SlamExperiment& e, const std::vector<size_t>& text_bytes, const std::vector<double>& edge_s) {
+  const Platform& esp = e.esp32;
+  const models::CpuCost cost(esp.cpu);
+  models::CpuClock clock(cost);
+  double link = 0, edge = 0, total = 0;
+  uint64_t esp_ps = 0;
+  models::FunctionThread loop("esp32", [&] {
+    auto over_wifi = [&](size_t bytes) {
+      const double t = esp.wifi_request_s + double(bytes) / esp.wifi_bytes_per_s;
+      link += t;
+      sc_core::wait(sc_core::sc_time(t, sc_core::SC_SEC));
+    };
+    const auto t0 = sc_core::sc_time_stamp();
+    for (size_t k = 0; k < text_bytes.size(); ++k) {
+      over_wifi(text_bytes[k]);                    // GET the scan
+      sw::OpMix parse;                             // scan the text, strtof each value
+      parse.load = text_bytes[k];
+      parse.branch = 2 * text_bytes[k];
+      parse.int_alu = 2 * text_bytes[k];
+      parse.fmul = parse.fadd = 6 * uint64_t(1079);
+      parse.store = 1079;
+      const uint64_t before = clock.busy_ps();
+      clock.account(parse);
+      clock.sync();
+      esp_ps += clock.busy_ps() - before;
+      over_wifi(text_bytes[k]);                    // POST it to the edge
+      edge += edge_s[k];
+      sc_core::wait(sc_core::sc_time(edge_s[k], sc_core::SC_SEC));  // the edge's SLAM step
+    }
+    total = (sc_core::sc_time_stamp() - t0).to_seconds();
+    sc_core::sc_stop();
+  });
+  sc_core::sc_start();
+  // Working set: the scan's text, its floats, and the answer (the pose).
+  const size_t largest = *std::max_element(text_bytes.begin(), text_bytes.end());
+  const double working_kb = double(largest + 1079 * 4 + 256) / 1024.0;
+  return {{"total_s", total}, {"link_s", link}, {"esp32_s", double(esp_ps) / 1e12}, {"edge_s", edge},
+          {"working_set_kb", working_kb}, {"memory_kb", esp.memory_kb}, {"fits", working_kb <= esp.memory_kb}};
+}
+
 }  // namespace
 
 RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, const std::string& image_dir) {
@@ -278,7 +324,24 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
     max_w = std::max(max_w, g.width);
     max_h = std::max(max_h, g.height);
   });
-  for (const auto& s : log.scans) slam.step(s);
+  // What each scan cost the SLAM: the edge's work for that scan in the ESP32 + edge split.
+  std::vector<sw::OpMix> per_scan;
+  sw::OpMix before;
+  auto total_of = [](const sw::SlamProfile& q) {
+    sw::OpMix m;
+    for (const sw::OpMix* x : {&q.read_scan, &q.extract_local_map, &q.occupancy_grid, &q.edt, &q.scan_match, &q.map_update}) m += *x;
+    return m;
+  };
+  for (const auto& s : log.scans) {
+    slam.step(s);
+    const sw::OpMix now = total_of(slam.profile());
+    sw::OpMix d = now;
+    d.int_alu -= before.int_alu; d.branch -= before.branch; d.load -= before.load; d.store -= before.store;
+    d.fadd -= before.fadd; d.fmul -= before.fmul; d.fdiv -= before.fdiv; d.fcmp -= before.fcmp; d.fcvt -= before.fcvt;
+    d.stream_bytes -= before.stream_bytes;
+    per_scan.push_back(d);
+    before = now;
+  }
   const sw::SlamProfile& prof = slam.profile();
   if (!image_dir.empty())
     write_map_png((fs::path(image_dir) / "map.png").string(), slam.map_points(), slam.trajectory(),
@@ -331,6 +394,16 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
   const json& all_scans = all[0];
   const json& all_scans_unrolled = all[1];
 
+  say("ESP32 + edge, co-simulated");
+  std::vector<size_t> text_bytes;
+  for (const auto& sc : log.scans) text_bytes.push_back(scan_as_text(sc).size());
+  std::vector<double> edge_s;
+  {
+    const models::CpuCost desk(e.desktop.cpu);
+    for (const auto& m : per_scan) edge_s.push_back(seconds(desk, m));
+  }
+  const json esp32 = in_children({[&] { return cosim_esp32(e, text_bytes, edge_s); }})[0];
+
   say("AXI DMA");
   const uint64_t scan_words = 400ull * 400ull;  // the document's per-scan EDT2 input
   const json dma = in_children({[&] { return dma_round_trips(e.kria, {e.dma_demo_words, scan_words}); }})[0];
@@ -354,6 +427,7 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
   if (have_truth) s["trajectory"] = {{"ate_rmse_m", sw::ate_rmse(slam.trajectory(), truth)}};
   s["desktop"] = desktop;
   s["kria"] = kria;
+  s["esp32"] = esp32;
   s["accelerator"] = {{"dma_demo_s", demo_s}, {"dma_ns_per_word", ns_per_word}, {"dma_scan_round_trip_s", scan_s},
                       {"edt_latency_small_map_s", hls_small_s}, {"edt_kernel_cycles_all_grids", kernel_cycles},
                       {"edt_latency_mean_per_grid_s", calls ? double(kernel_cycles) * period / double(calls) : 0},
@@ -369,9 +443,18 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
                   {"desktop.sw.edt2_share", desktop["edt2_share"]}, {"kria.sw.total_s", kria["total_s"]},
                   {"kria.sw.edt2_s", kria["edt2_s"]}, {"kria.hls.edt_latency_s", hls_small_s},
                   {"kria.dma.ns_per_word", ns_per_word}, {"kria.dma.overhead_per_scan_s", scan_s},
-                  {"kria.hw.total_s", doc_method}};
+                  {"kria.hw.total_s", doc_method}, {"esp32.edge.total_s", esp32["total_s"]}};
+  // The document's Table 11, with energy: power x time.
+  auto row = [](const std::string& what, const Platform& p, double seconds_1000) {
+    return json{{"system", what}, {"time_s", seconds_1000}, {"power_mw", p.power_mw}, {"cost", p.cost},
+                {"currency", p.currency}, {"energy_j", p.power_mw / 1000 * seconds_1000},
+                {"energy_per_scan_j", p.power_mw / 1000 * seconds_1000 / 1000}};
+  };
+  s["comparison"] = json::array({row("KV260, software", e.kria, kria["total_s"].get<double>()),
+                                 row("KV260 + EDT IP (co-simulated)", e.kria, all_scans["total_s"].get<double>()),
+                                 row("ESP32-S3 + edge (ESP32's power)", e.esp32, esp32["total_s"].get<double>())});
   json calibrated = json::array();
-  for (const auto* p : {&e.desktop, &e.kria})
+  for (const auto* p : {&e.desktop, &e.kria, &e.esp32})
     for (const auto& q : p->params)
       if (!q.calibrated.empty())
         calibrated.push_back({{"parameter", q.key}, {"platform", p->name}, {"value", q.value}, {"figure", q.calibrated}, {"note", q.note}});
@@ -434,6 +517,19 @@ std::string slam_report(const SlamExperiment& e, const json& s) {
       "takes {:.0f} s.\n",
       a["edt_latency_mean_per_grid_s"].get<double>(), a["edt_latency_small_map_s"].get<double>(), bounded_sw, with_ip,
       bounded_sw / with_ip, exact_sw, with_ip > exact_sw ? "slower than" : "faster than", with_unrolled);
+  const json& es = s["esp32"];
+  r += fmt::format("\n## ESP32-S3 + edge over HTTP (the document's sections 12-14)\n\n"
+                   "{} scans: {:.2f} s in all: the Wi-Fi link {:.2f} s, the ESP32's own work {:.2f} s, the edge's SLAM "
+                   "{:.2f} s. The ESP32's working set is {:.1f} kB of its {:.0f} kB: it {}.\n",
+                   w["scans"].get<uint64_t>(), es["total_s"].get<double>(), es["link_s"].get<double>(),
+                   es["esp32_s"].get<double>(), es["edge_s"].get<double>(), es["working_set_kb"].get<double>(),
+                   es["memory_kb"].get<double>(), es["fits"].get<bool>() ? "fits" : "does not fit");
+  r += "\n## Time, power, cost and energy (the document's Table 11, with energy)\n\n"
+       "| system | time s | power mW | cost | energy J | energy a scan J |\n|---|---:|---:|---:|---:|---:|\n";
+  for (const auto& c : s["comparison"])
+    r += fmt::format("| {} | {:.1f} | {:.0f} | {} {} | {:.1f} | {:.4f} |\n", c["system"].get<std::string>(),
+                     c["time_s"].get<double>(), c["power_mw"].get<double>(), c["cost"].get<double>(),
+                     c["currency"].get<std::string>(), c["energy_j"].get<double>(), c["energy_per_scan_j"].get<double>());
   r += "\n## Calibrated parameters\n\n";
   for (const auto& c : s["calibrated_parameters"])
     r += fmt::format("- {}: `{}` = {} fitted to `{}`. {}\n", c["platform"].get<std::string>(), c["parameter"].get<std::string>(),

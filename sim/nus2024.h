@@ -14,7 +14,7 @@ namespace sim {
 
 struct SlamExperiment {
   std::string name, file;
-  Platform desktop, kria;
+  Platform desktop, kria, esp32;
   std::string data = "synthetic";  // or a CSV / CARMEN file
   sw::MuseumParams museum;
   sw::SlamParams slam;

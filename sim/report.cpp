@@ -143,7 +143,7 @@ void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
   fs::create_directories(run);
   const RunResult r = run_slam_experiment(e, o, run.string());
   std::set<std::string> calibrated;
-  for (const auto* p : {&e.desktop, &e.kria})
+  for (const auto* p : {&e.desktop, &e.kria, &e.esp32})
     for (const auto& q : p->params)
       if (!q.calibrated.empty()) calibrated.insert(q.calibrated);
   json figures = json::array();

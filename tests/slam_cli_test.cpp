@@ -49,6 +49,14 @@ TEST(SlamCli, RunIsDeterministicAndComplete) {
             100 * f["kria.hls.edt_latency_s"].get<double>());
   EXPECT_LT(s["trajectory"]["ate_rmse_m"].get<double>(), 0.2);
   EXPECT_NE(slurp(a / "report.md").find("euclidean_distance_transform2"), std::string::npos);
+  // The ESP32 + edge exchange: its time is the link's, the ESP32's and the edge's, and
+  // its working set fits the ESP32's 52 kB.
+  const auto& esp = s["esp32"];
+  EXPECT_NEAR(esp["total_s"].get<double>(),
+              esp["link_s"].get<double>() + esp["esp32_s"].get<double>() + esp["edge_s"].get<double>(), 1e-6);
+  EXPECT_NEAR(esp["edge_s"].get<double>(), f["desktop.sw.total_s"].get<double>(), 1e-6);  // the edge is the desktop
+  EXPECT_TRUE(esp["fits"].get<bool>());
+  EXPECT_EQ(s["comparison"].size(), 3u);
   const std::string png = slurp(a / "map.png");
   ASSERT_GT(png.size(), 1000u);
   EXPECT_EQ(png.substr(1, 3), "PNG");  // the map and trajectory as an image

@@ -5,6 +5,7 @@ kind: slam
 platforms:
   desktop: ../platforms/desktop.yaml
   kria: ../platforms/kv260.yaml
+  esp32: ../platforms/esp32s3.yaml
 workload:
   scans: synthetic            # or a CSV (one scan a row) or a CARMEN .log
   count: 1000                 # the document profiles 1000 scans

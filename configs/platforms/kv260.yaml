@@ -48,3 +48,5 @@ ps_mmio:
   register_access_ns: {value: 150, source: "assumed: an uncached 32-bit access over M_AXI_HPM0_FPD"}
   cache_line_bytes: 64
   cache_op_per_line_ns: {value: 20, source: "assumed: DC CVAC / DC IVAC per line on the A53"}
+power_mw: 3360                # the NUS document's measurement
+cost: {value: 249, currency: USD}   # MSRP, the document's Table 4

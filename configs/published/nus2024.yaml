@@ -14,3 +14,4 @@ figures:
   p2.kria.dma.ns_per_word: {value: 7.0499, unit: ns, source: "Table 8, PYNQ DMA demo, 3840 x 2160 words in 0.058475 s"}
   p2.kria.dma.overhead_per_scan_s: {value: 0.00113, unit: s, source: "Table 8, 400 x 400 words x 7.0499 ns"}
   p2.kria.hw.total_s: {value: 140, unit: s, source: "Table 9: 1303.32 - 1164.72 + 1000 x (0.001 + 0.0004)"}
+  p2.esp32.edge.total_s: {value: 302.89, unit: s, source: "section 18.3: ESP32 + edge laptop over HTTP, 1000 scans"}

@@ -5,6 +5,7 @@ kind: slam
 platforms:
   desktop: ../../configs/platforms/desktop.yaml
   kria: ../../configs/platforms/kv260.yaml
+  esp32: ../../configs/platforms/esp32s3.yaml
 workload:
   scans: synthetic            # or a CSV (one scan a row) or a CARMEN .log
   count: 40                 # the document profiles 1000 scans
