@@ -98,6 +98,8 @@ add_executable(cosim_tests ${TEST_SOURCES} tests/sc_main_stub.cpp)
 target_link_libraries(cosim_tests PRIVATE cosim_sim GTest::gtest GTest::gtest_main)
 verilate(cosim_tests SOURCES tests/fp32_ops.sv TOP_MODULE fp32_ops PREFIX Vfp32_ops
   INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl VERILATOR_ARGS -O3 -Wall -Wno-UNUSEDSIGNAL)
+verilate(cosim_tests SOURCES rtl/fp32_div_iter.sv TOP_MODULE fp32_div_iter PREFIX Vfp32_div_iter
+  INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl VERILATOR_ARGS -O3 -Wall -Wno-UNUSEDSIGNAL)
 target_compile_definitions(cosim_tests PRIVATE
   COSIM_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
   COSIM_BINARY="$<TARGET_FILE:cosim>")
@@ -114,8 +116,10 @@ target_link_libraries(bench_kernel_stepping PRIVATE cosim_sim)
 # suite leaves it out: run it with  ctest --test-dir build -L slow
 find_program(YOSYS yosys)
 if(YOSYS)
+  # The kernels' shared modules (the resource flow reads just those a kernel instantiates).
+  set(read_library "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl ${CMAKE_SOURCE_DIR}/rtl/fp32_div_iter.sv")
   foreach(kernel og pf bs edt)
-    set(read "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl ${CMAKE_SOURCE_DIR}/rtl/${kernel}_kernel.sv; hierarchy -check -top ${kernel}_kernel")
+    set(read "${read_library}; read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl ${CMAKE_SOURCE_DIR}/rtl/${kernel}_kernel.sv; hierarchy -check -top ${kernel}_kernel")
     add_test(NAME Rtl.ReadByYosys.${kernel} COMMAND ${YOSYS} -q -p "${read}")
     add_test(NAME Rtl.ElaboratesCleanlyInYosys.${kernel} COMMAND ${YOSYS} -q -p "${read}; proc; check -assert")
     set_tests_properties(Rtl.ElaboratesCleanlyInYosys.${kernel} PROPERTIES LABELS slow)

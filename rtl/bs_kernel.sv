@@ -49,15 +49,15 @@ module bs_kernel #(
   // Per-dimension constants: m = floor(box/step), rem = box - m*step,
   // boxes = floor((extent - box)/step) + 1, half = extent/2.
 
-  // Equations 1-3 for one coordinate: the range of boxes [lo, hi] holding it.
-  function automatic logic [63:0] box_range(input logic [31:0] v, input logic [31:0] half,
+  // Equations 1-3 for one coordinate: the range of boxes [lo, hi] holding it, from
+  // s = v + extent/2 and the quotient s / step.
+  function automatic logic [63:0] box_range(input logic [31:0] s, input logic [31:0] s_over_step,
                                             input logic [31:0] step, input logic [31:0] rem,
                                             input logic signed [31:0] m,
                                             input logic signed [31:0] k);
-    logic [31:0] s, r;
+    logic [31:0] r;
     logic signed [31:0] id, overlap, lo, hi;
-    s = fp_add(v, half);
-    id = fp_to_int(fp_div(s, step));
+    id = fp_to_int(s_over_step);
     r = fp_sub(s, fp_mul(fp_from_int(id), step));
     overlap = fp_lt(r, rem) ? m : m - 1;
     lo = (id - overlap > 0) ? id - overlap : 32'sd0;
@@ -65,6 +65,26 @@ module bs_kernel #(
     // Left of the map (or NaN): the empty range [1, 0].
     box_range = (fp_lt(s, 32'b0) || fp_is_nan(s)) ? {32'sd1, 32'sd0} : {lo, hi};
   endfunction
+
+  // Four multi-cycle dividers (fp32_div_iter), each started in the first cycle of the
+  // chain that needs it. The configuration's four divisions are independent, so HLS
+  // issues them together; x's and y's dividers then serve each point's two (the
+  // configuration and the points never overlap, and HLS binds one fdiv core to
+  // operations in different states the same way).
+  wire cfg_start = (state_q == S_CALC) && (wait_q == 6'(L_CFG - 1));
+  wire point_start = (state_q == S_CHAIN) && (wait_q == 6'(L_CHAIN - 1));
+  wire [31:0] sx = fp_add(px_q, halfx_q), sy = fp_add(py_q, halfy_q);
+  logic [31:0] qx, qy, qkx, qky;
+  fp32_div_iter #(.LATENCY(L_FDIV)) u_div_x (
+    .clk_i, .rst_ni, .start_i(cfg_start || point_start), .a_i(cfg_start ? boxw_q : sx),
+    .b_i(step_q), .y_o(qx));
+  fp32_div_iter #(.LATENCY(L_FDIV)) u_div_y (
+    .clk_i, .rst_ni, .start_i(cfg_start || point_start), .a_i(cfg_start ? boxh_q : sy),
+    .b_i(step_q), .y_o(qy));
+  fp32_div_iter #(.LATENCY(L_FDIV)) u_div_kx (
+    .clk_i, .rst_ni, .start_i(cfg_start), .a_i(fp_sub(width_q, boxw_q)), .b_i(step_q), .y_o(qkx));
+  fp32_div_iter #(.LATENCY(L_FDIV)) u_div_ky (
+    .clk_i, .rst_ni, .start_i(cfg_start), .a_i(fp_sub(height_q, boxh_q)), .b_i(step_q), .y_o(qky));
 
   wire in_hs = s_axis_tvalid_i && s_axis_tready_o;
   wire out_hs = m_axis_tvalid_o && m_axis_tready_i;
@@ -119,16 +139,16 @@ module bs_kernel #(
           end
         end
         S_CALC: if (wait_q == 0) begin
-          mx = fp_to_int(fp_div(boxw_q, step_q));
-          my = fp_to_int(fp_div(boxh_q, step_q));
+          mx = fp_to_int(qx);
+          my = fp_to_int(qy);
           halfx_q <= fp_mul(width_q, HALF);
           halfy_q <= fp_mul(height_q, HALF);
           mx_q <= mx;
           my_q <= my;
           remx_q <= fp_sub(boxw_q, fp_mul(fp_from_int(mx), step_q));
           remy_q <= fp_sub(boxh_q, fp_mul(fp_from_int(my), step_q));
-          kx_q <= fp_to_int(fp_div(fp_sub(width_q, boxw_q), step_q)) + 1;
-          ky_q <= fp_to_int(fp_div(fp_sub(height_q, boxh_q), step_q)) + 1;
+          kx_q <= fp_to_int(qkx) + 1;
+          ky_q <= fp_to_int(qky) + 1;
           i_q <= '0;
           count_q <= '0;
           state_q <= (n_q == 0) ? S_TRAILER : S_RX;
@@ -143,8 +163,8 @@ module bs_kernel #(
         S_CHAIN: begin
           if (in_hs) begin pz_q <= s_axis_tdata_i; z_have_q <= 1'b1; end
           if (wait_q == 0 && (z_have_q || in_hs)) begin
-            rx = box_range(px_q, halfx_q, step_q, remx_q, mx_q, kx_q);
-            ry = box_range(py_q, halfy_q, step_q, remy_q, my_q, ky_q);
+            rx = box_range(sx, qx, step_q, remx_q, mx_q, kx_q);
+            ry = box_range(sy, qy, step_q, remy_q, my_q, ky_q);
             {xlo_q, xhi_q} <= rx;
             {ylo_q, yhi_q} <= ry;
             xid_q <= rx[63:32];

@@ -100,16 +100,32 @@ function automatic logic [31:0] fp_mul(input logic [31:0] a, input logic [31:0] 
   else fp_mul = fp_round_pack(s, e, {p[46:21], |p[20:0]});
 endfunction
 
+// The quotient's exceptions, exponent and rounding, from the 27 mantissa quotient bits
+// q = floor(ma * 2^26 / mb) and whether their remainder is non-zero (the sticky bit).
+// Shared by fp_div and the multi-cycle divider (fp32_div_iter.sv), which differ only in
+// how many cycles they take over q.
+function automatic logic [31:0] fp_div_finish(input logic [31:0] a, input logic [31:0] b,
+                                              input logic [26:0] q, input logic rem);
+  logic s;
+  logic signed [11:0] e;
+  s = a[31] ^ b[31];
+  e = 12'(a[30:23]) - 12'(b[30:23]) + 12'sd127;
+  if (fp_is_nan(a) || fp_is_nan(b)) fp_div_finish = FP_QNAN;
+  else if ((fp_is_inf(a) && fp_is_inf(b)) || (fp_is_zero(a) && fp_is_zero(b))) fp_div_finish = FP_QNAN;
+  else if (fp_is_inf(a) || fp_is_zero(b)) fp_div_finish = {s, 8'hff, 23'b0};
+  else if (fp_is_zero(a) || fp_is_inf(b)) fp_div_finish = {s, 31'b0};
+  else if (q[26]) fp_div_finish = fp_round_pack(s, e, {q[26:1], q[0] | rem});
+  else fp_div_finish = fp_round_pack(s, e - 12'sd1, {q[25:0], rem});
+endfunction
+
 // The mantissa quotient by restoring division, 27 quotient bits each from a 25-bit
-// compare and subtract: q = floor(ma * 2^26 / mb), r its remainder (the sticky bit).
+// compare and subtract, all in one cycle's logic: for the pipelined builds, which need a
+// quotient every cycle. The sequential builds use fp32_div_iter, two bits a cycle.
 // Written as the loop rather than `/` and `%`, which yosys builds as two 50-bit array
 // dividers, about 8x the logic for the same bits.
 function automatic logic [31:0] fp_div(input logic [31:0] a, input logic [31:0] b);
-  logic s;
   logic [26:0] q;
   logic [24:0] r, d;
-  logic signed [11:0] e;
-  s = a[31] ^ b[31];
   d = {2'b01, b[22:0]};
   r = {2'b01, a[22:0]};
   for (int i = 26; i >= 0; i--) begin
@@ -117,13 +133,7 @@ function automatic logic [31:0] fp_div(input logic [31:0] a, input logic [31:0] 
     if (q[i]) r = r - d;
     if (i > 0) r = r << 1;
   end
-  e = 12'(a[30:23]) - 12'(b[30:23]) + 12'sd127;
-  if (fp_is_nan(a) || fp_is_nan(b)) fp_div = FP_QNAN;
-  else if ((fp_is_inf(a) && fp_is_inf(b)) || (fp_is_zero(a) && fp_is_zero(b))) fp_div = FP_QNAN;
-  else if (fp_is_inf(a) || fp_is_zero(b)) fp_div = {s, 8'hff, 23'b0};
-  else if (fp_is_zero(a) || fp_is_inf(b)) fp_div = {s, 31'b0};
-  else if (q[26]) fp_div = fp_round_pack(s, e, {q[26:1], q[0] | (r != 0)});
-  else fp_div = fp_round_pack(s, e - 12'sd1, {q[25:0], r != 0});
+  fp_div = fp_div_finish(a, b, q, r != 0);
 endfunction
 
 // Ordered a < b: false if either is NaN; zeros (and subnormals) of either sign are equal.

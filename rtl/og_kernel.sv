@@ -102,6 +102,27 @@ module og_kernel #(
     active_fx = (mean - ZW'($signed(zmin))) > ZW'($signed(thr));
   endfunction
 
+  // The sequential float datapath's dividers, multi-cycle (fp32_div_iter): x's and y's
+  // start in the point chain's first cycle; x's also divides the cell's height sum by
+  // its count from the cell chain's first cycle (the two loops never overlap, and HLS
+  // binds one fdiv core to operations in different states the same way). The pipelined
+  // build divides in fp_div, a quotient every cycle; the Q16.16 one in active_fx.
+  logic [31:0] qx, qy;
+  if (!PL && !FX) begin : g_div
+    wire point_start = (state_q == S_CHAIN) && (wait_q == 6'(L_CHAIN - 1));
+    wire cell_start = (state_q == S_CCALC) && (wait_q == 6'(L_CELL - 1));
+    fp32_div_iter #(.LATENCY(L_FDIV)) u_div_x (
+      .clk_i, .rst_ni, .start_i(point_start || cell_start),
+      .a_i(cell_start ? zsum_rd_q[31:0] : px_q),
+      .b_i(cell_start ? fp_from_int(zcnt_rd_q) : width_q),
+      .y_o(qx));
+    fp32_div_iter #(.LATENCY(L_FDIV)) u_div_y (
+      .clk_i, .rst_ni, .start_i(point_start), .a_i(py_q), .b_i(height_q), .y_o(qy));
+  end else begin : g_no_div
+    assign qx = '0;
+    assign qy = '0;
+  end
+
   wire in_hs = s_axis_tvalid_i && s_axis_tready_o;
   wire out_hs = m_axis_tvalid_o && m_axis_tready_i;
   wire last_cell = (32'(cx_q) == gw_q - 1) && (32'(cy_q) == gh_q - 1);
@@ -216,8 +237,8 @@ module og_kernel #(
           end
           dl_v_q[0] <= pt_read && ph_q == 3'd2;
           if (pt_read && ph_q == 3'd2) begin
-            cx = cell_coord(px_q, width_q, gwf_q, gw_q);
-            cy = cell_coord(py_q, height_q, ghf_q, gh_q);
+            cx = cell_coord(fp_div(px_q, width_q), gwf_q, gw_q);
+            cy = cell_coord(fp_div(py_q, height_q), ghf_q, gh_q);
             dl_in_q[0] <= cx[32] && cy[32];
             dl_addr_q[0] <= {cy[GRID_LOG2-1:0], cx[GRID_LOG2-1:0]};
             dl_z_q[0] <= s_axis_tdata_i;
@@ -289,8 +310,8 @@ module og_kernel #(
         S_CHAIN: begin
           if (in_hs) begin pz_q <= s_axis_tdata_i; z_have_q <= 1'b1; end
           if (!PL && wait_q == 0 && (z_have_q || in_hs)) begin
-            cx = FX ? cell_coord_fx(px_q, width_q, gw_q) : cell_coord(px_q, width_q, gwf_q, gw_q);
-            cy = FX ? cell_coord_fx(py_q, height_q, gh_q) : cell_coord(py_q, height_q, ghf_q, gh_q);
+            cx = FX ? cell_coord_fx(px_q, width_q, gw_q) : cell_coord(qx, gwf_q, gw_q);
+            cy = FX ? cell_coord_fx(py_q, height_q, gh_q) : cell_coord(qy, ghf_q, gh_q);
             cx_q <= cx[GRID_LOG2-1:0];
             cy_q <= cy[GRID_LOG2-1:0];
             state_q <= (cx[32] && cy[32]) ? S_BRAM : S_PLOOP;
@@ -315,7 +336,7 @@ module og_kernel #(
             if (out_hs) state_q <= S_CLOOP;
           end else if (!PL && wait_q == 0) begin
             active_q <= FX ? active_fx(zsum_rd_q, zcnt_rd_q, zmin_rd_q, thr_q)
-                              : fp_lt(thr_q, fp_sub(fp_div(zsum_rd_q[31:0], fp_from_int(zcnt_rd_q)), zmin_rd_q));
+                              : fp_lt(thr_q, fp_sub(qx, zmin_rd_q));  // qx: the mean
             state_q <= S_COUT;
           end
         end

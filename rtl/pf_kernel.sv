@@ -77,6 +77,21 @@ module pf_kernel #(
   wire [2*GRID_LOG2-1:0] addr = (state_q == S_PPTS) ? dl_addr_q[L_CHAIN-1] : {cy_q, cx_q};
 
 
+  // The sequential float datapath's dividers, multi-cycle (fp32_div_iter), started in
+  // the point chain's first cycle. The pipelined build divides in fp_div, a quotient
+  // every cycle; the Q16.16 one in cell_coord_fx.
+  logic [31:0] qx, qy;
+  if (!PL && !FX) begin : g_div
+    wire point_start = (state_q == S_CHAIN) && (wait_q == 6'(L_CHAIN - 1));
+    fp32_div_iter #(.LATENCY(L_FDIV)) u_div_x (
+      .clk_i, .rst_ni, .start_i(point_start), .a_i(px_q), .b_i(width_q), .y_o(qx));
+    fp32_div_iter #(.LATENCY(L_FDIV)) u_div_y (
+      .clk_i, .rst_ni, .start_i(point_start), .a_i(py_q), .b_i(height_q), .y_o(qy));
+  end else begin : g_no_div
+    assign qx = '0;
+    assign qy = '0;
+  end
+
   wire in_hs = s_axis_tvalid_i && s_axis_tready_o;
   wire grid_hs = s_grid_tvalid_i && s_grid_tready_o;
   wire out_hs = m_axis_tvalid_o && m_axis_tready_i;
@@ -171,8 +186,8 @@ module pf_kernel #(
           end
           dl_v_q[0] <= pt_read && ph_q == 2'd2;
           if (pt_read && ph_q == 2'd2) begin
-            cx = cell_coord(px_q, width_q, gwf_q, gw_q);
-            cy = cell_coord(py_q, height_q, ghf_q, gh_q);
+            cx = cell_coord(fp_div(px_q, width_q), gwf_q, gw_q);
+            cy = cell_coord(fp_div(py_q, height_q), ghf_q, gh_q);
             dl_in_q[0] <= cx[32] && cy[32];
             dl_addr_q[0] <= {cy[GRID_LOG2-1:0], cx[GRID_LOG2-1:0]};
             dl_x_q[0] <= px_q;
@@ -221,8 +236,8 @@ module pf_kernel #(
         S_CHAIN: begin
           if (in_hs) begin pz_q <= s_axis_tdata_i; z_have_q <= 1'b1; end
           if (wait_q == 0 && (z_have_q || in_hs)) begin
-            cx = FX ? cell_coord_fx(px_q, width_q, gw_q) : cell_coord(px_q, width_q, gwf_q, gw_q);
-            cy = FX ? cell_coord_fx(py_q, height_q, gh_q) : cell_coord(py_q, height_q, ghf_q, gh_q);
+            cx = FX ? cell_coord_fx(px_q, width_q, gw_q) : cell_coord(qx, gwf_q, gw_q);
+            cy = FX ? cell_coord_fx(py_q, height_q, gh_q) : cell_coord(qy, ghf_q, gh_q);
             cx_q <= cx[GRID_LOG2-1:0];
             cy_q <= cy[GRID_LOG2-1:0];
             state_q <= (cx[32] && cy[32]) ? S_BRAM : S_PLOOP;

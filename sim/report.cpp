@@ -267,9 +267,11 @@ void reproduce(const std::string& paper, const std::string& dir, const RunOption
   md += "\n## Resources (Table III)\n\nThe `p1.res.*` rows above are our og + pf + bs kernels synthesised with yosys "
         "`synth_xilinx -family xc7` (results/resources/; LUTs include LUTRAM), beside Table III's whole PL. They are "
         "not like for like, in two ways. Table III also holds the Xillybus core, which we do not synthesise (its "
-        "netlist is not public). And our RTL is the HLS schedule's cycles around combinational float32 operators, "
-        "one per use, where HLS shares multi-cycle operator cores and registers their stages: hence far more LUTs "
-        "and far fewer flip-flops. Nothing was fitted to these rows.\n";
+        "netlist is not public). And our RTL keeps the HLS schedule's cycles with simpler operators. Its dividers "
+        "are multi-cycle, two quotient bits a cycle, and serve divisions in states that never overlap, as HLS binds "
+        "its cores (rtl/fp32_div_iter.sv). Its other float32 operators are combinational, one per use, where HLS "
+        "shares pipelined operator cores and registers their stages. Hence more LUTs and far fewer flip-flops. "
+        "Nothing was fitted to these rows.\n";
   md += "\nSee `cabanes2019/report.md` for the run itself (stages, kernel cycles, bus traffic).\n";
 
   StagedDir d(dir);

@@ -81,27 +81,54 @@ void add_with_includes(ContentHash& h, const fs::path& file, const fs::path& dir
     add_with_includes(h, dir / (*it)[1].str(), dir, seen);
 }
 
+// The module's file and the files of the rtl/ modules it instantiates (one module a
+// file, NAME.sv: an instance reads `NAME #(` or `NAME u_x (`), theirs in turn: what
+// yosys must read, kernel first.
+std::vector<fs::path> module_files(const std::string& module, const fs::path& dir) {
+  std::vector<fs::path> files{dir / (module + ".sv")};
+  std::set<std::string> named{module};
+  for (size_t i = 0; i < files.size(); ++i) {
+    const std::string text = read_file(files[i]);
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      const fs::path& f = entry.path();
+      const std::string name = f.stem().string();
+      if (f.extension() != ".sv" || named.count(name)) continue;
+      if (std::regex_search(text, std::regex("\\b" + name + "\\s*(#\\s*\\(|[A-Za-z_]\\w*\\s*\\()"))) {
+        named.insert(name);
+        files.push_back(f);
+      }
+    }
+    // directory order is the file system's: sort what this file added
+    std::sort(files.begin() + long(i) + 1, files.end());
+  }
+  return files;
+}
+
 std::string rtl_hash(const KernelBuild& k, const ResourceCache& c) {
   ContentHash h;
   std::set<std::string> seen;
-  add_with_includes(h, fs::path(c.rtl_dir) / (k.module + ".sv"), c.rtl_dir, seen);
+  for (const fs::path& f : module_files(k.module, c.rtl_dir)) add_with_includes(h, f, c.rtl_dir, seen);
   return h.hex().substr(0, 16);
 }
 
 std::string yosys_script(const KernelBuild& k, const std::string& family, const ResourceCache& c,
                          const std::string& stat_file) {
-  std::string s = fmt::format("read_verilog -sv -I{0} {0}/{1}.sv; ", c.rtl_dir, k.module);
+  std::string s;
+  for (const fs::path& f : module_files(k.module, c.rtl_dir))
+    s += fmt::format("read_verilog -sv -I{} {}; ", c.rtl_dir, f.string());
   for (const auto& [p, v] : k.params) s += fmt::format("chparam -set {} {} {}; ", p, v, k.module);
+  // -flatten: a kernel's submodules (its dividers) are counted in its stat, and
+  // optimised across their ports, as Vivado's default flattening does.
   // A pipelined build skips yosys's SAT-based `share` pass: a pipeline's operators work
   // in the same cycles and cannot be shared anyway, and on og_kernel the pass exhausted
   // 24 GB. Everything else is synth_xilinx's own script.
   if (k.params.count("PIPELINE") && k.params.at("PIPELINE") != 0)
-    s += fmt::format("synth_xilinx -family {0} -top {1} -run :coarse; "
+    s += fmt::format("synth_xilinx -flatten -family {0} -top {1} -run :coarse; "
                      "techmap -map +/cmp2lut.v -map +/cmp2lcu.v -D LUT_WIDTH=6; alumacc; opt; memory -nomap; opt_clean; "
                      "synth_xilinx -family {0} -top {1} -run map_memory:; ",
                      family, k.module);
   else
-    s += fmt::format("synth_xilinx -family {} -top {}; ", family, k.module);
+    s += fmt::format("synth_xilinx -flatten -family {} -top {}; ", family, k.module);
   s += fmt::format("tee -q -o {} stat -json -tech xilinx", stat_file);
   return s;
 }

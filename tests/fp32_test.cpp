@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "Vfp32_div_iter.h"
 #include "Vfp32_ops.h"
 #include "hls/fp32.h"
 
@@ -86,4 +87,75 @@ TEST_F(Fp32Ops, RandomMetreScaleValues) {
     const uint32_t a = hls::bits(u(rng)), b = hls::bits(u(rng));
     for (Op op : {kAdd, kSub, kMul, kDiv, kLt, kToInt}) check(op, a, b);
   }
+}
+
+// The multi-cycle divider the sequential kernels use (rtl/fp32_div_iter.sv): its
+// quotient LATENCY cycles after the start is fp_div's, bit for bit, and stays there
+// until the next start; starts back to back each give their own quotient.
+class Fp32DivIter : public ::testing::Test {
+ protected:
+  static constexpr int kLatency = 15;  // the module's default, hls/schedule.h's fdiv
+  Fp32DivIter() {
+    dut_.rst_ni = 0;
+    dut_.clk_i = 0;
+    dut_.eval();
+    dut_.rst_ni = 1;
+    dut_.eval();
+  }
+  void cycle() {
+    dut_.clk_i = 1;
+    dut_.eval();
+    dut_.clk_i = 0;
+    dut_.eval();
+  }
+  void start(uint32_t a, uint32_t b) {
+    dut_.start_i = 1;
+    dut_.a_i = a;
+    dut_.b_i = b;
+    cycle();
+    dut_.start_i = 0;
+    dut_.a_i = ~a;  // operands are taken at the start only
+    dut_.b_i = ~b;
+  }
+  uint32_t divide(uint32_t a, uint32_t b) {
+    start(a, b);
+    for (int i = 1; i < kLatency; ++i) cycle();
+    return dut_.y_o;
+  }
+  void check(uint32_t a, uint32_t b) {
+    const uint32_t r = divide(a, b), g = hls::bits(hls::fdiv(hls::from_bits(a), hls::from_bits(b)));
+    if (std::isnan(hls::from_bits(g))) {
+      EXPECT_TRUE(std::isnan(hls::from_bits(r))) << std::hex << "a=" << a << " b=" << b;
+      return;
+    }
+    ASSERT_EQ(r, g) << std::hex << "a=" << a << " b=" << b;
+    for (int i = 0; i < 5; ++i) cycle();
+    ASSERT_EQ(dut_.y_o, r) << "the quotient must hold until the next start";
+  }
+  Vfp32_div_iter dut_;
+};
+
+TEST_F(Fp32DivIter, SpecialValues) {
+  for (uint32_t a : kSpecials)
+    for (uint32_t b : kSpecials) check(a, b);
+}
+
+TEST_F(Fp32DivIter, RandomOperandsEqualTheOneCycleDivider) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<float> metres(-100.0f, 100.0f);
+  for (int i = 0; i < 20000; ++i) {
+    uint32_t a = static_cast<uint32_t>(rng()), b = static_cast<uint32_t>(rng());
+    if (i % 2) a = hls::bits(metres(rng)), b = hls::bits(metres(rng));
+    const double exact = double(hls::from_bits(a)) / double(hls::from_bits(b));
+    if (std::abs(exact) < 1.2e-38 && std::abs(exact) > 1.1e-38) continue;  // as near_underflow
+    check(a, b);
+  }
+}
+
+TEST_F(Fp32DivIter, BackToBackStarts) {
+  // A start while a division is running abandons it for the new one.
+  start(hls::bits(1.0f), hls::bits(3.0f));
+  for (int i = 0; i < 4; ++i) cycle();
+  EXPECT_EQ(divide(hls::bits(10.0f), hls::bits(4.0f)), hls::bits(2.5f));
+  EXPECT_EQ(divide(hls::bits(-7.0f), hls::bits(2.0f)), hls::bits(-3.5f));
 }
