@@ -100,6 +100,8 @@ verilate(cosim_tests SOURCES tests/fp32_ops.sv TOP_MODULE fp32_ops PREFIX Vfp32_
   INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl VERILATOR_ARGS -O3 -Wall -Wno-UNUSEDSIGNAL)
 verilate(cosim_tests SOURCES rtl/fp32_div_iter.sv TOP_MODULE fp32_div_iter PREFIX Vfp32_div_iter
   INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl VERILATOR_ARGS -O3 -Wall -Wno-UNUSEDSIGNAL)
+verilate(cosim_tests SOURCES rtl/int_div_iter.sv TOP_MODULE int_div_iter PREFIX Vint_div_iter
+  INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl VERILATOR_ARGS -O3 -Wall -Wno-UNUSEDSIGNAL)
 target_compile_definitions(cosim_tests PRIVATE
   COSIM_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
   COSIM_BINARY="$<TARGET_FILE:cosim>")
@@ -117,7 +119,7 @@ target_link_libraries(bench_kernel_stepping PRIVATE cosim_sim)
 find_program(YOSYS yosys)
 if(YOSYS)
   # The kernels' shared modules (the resource flow reads just those a kernel instantiates).
-  set(read_library "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl ${CMAKE_SOURCE_DIR}/rtl/fp32_div_iter.sv")
+  set(read_library "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl ${CMAKE_SOURCE_DIR}/rtl/fp32_div_iter.sv ${CMAKE_SOURCE_DIR}/rtl/int_div_iter.sv")
   foreach(kernel og pf bs edt)
     set(read "${read_library}; read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl ${CMAKE_SOURCE_DIR}/rtl/${kernel}_kernel.sv; hierarchy -check -top ${kernel}_kernel")
     add_test(NAME Rtl.ReadByYosys.${kernel} COMMAND ${YOSYS} -q -p "${read}")

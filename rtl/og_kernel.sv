@@ -93,24 +93,23 @@ module og_kernel #(
 
 
 
-  // Q16.16: the mean (sum / count, truncated toward zero) less the lowest height, above
-  // the threshold.
-  function automatic logic active_fx(input logic [ZW-1:0] sum, input logic [31:0] count,
-                                     input logic [31:0] zmin, input logic [31:0] thr);
-    logic signed [ZW-1:0] mean;
-    mean = $signed(sum) / $signed(ZW'(count));
-    active_fx = (mean - ZW'($signed(zmin))) > ZW'($signed(thr));
+  // Q16.16: the mean (sum / count, truncated toward zero, from the divider) less the
+  // lowest height, above the threshold.
+  function automatic logic active_fx(input logic [ZW-1:0] mean, input logic [31:0] zmin,
+                                     input logic [31:0] thr);
+    active_fx = ($signed(mean) - ZW'($signed(zmin))) > ZW'($signed(thr));
   endfunction
 
-  // The sequential float datapath's dividers, multi-cycle (fp32_div_iter): x's and y's
-  // start in the point chain's first cycle; x's also divides the cell's height sum by
-  // its count from the cell chain's first cycle (the two loops never overlap, and HLS
-  // binds one fdiv core to operations in different states the same way). The pipelined
-  // build divides in fp_div, a quotient every cycle; the Q16.16 one in active_fx.
+  // The sequential datapaths' dividers, multi-cycle (fp32_div_iter for float32,
+  // int_div_iter for Q16.16): x's and y's start in the point chain's first cycle; x's
+  // also divides the cell's height sum by its count from the cell chain's first cycle
+  // (the two loops never overlap, and HLS binds one divider to operations in different
+  // states the same way). The pipelined build divides in fp_div, a quotient every cycle.
   logic [31:0] qx, qy;
+  logic [47:0] iqx, iqy;
+  wire point_start = (state_q == S_CHAIN) && (wait_q == 6'(L_CHAIN - 1));
+  wire cell_start = (state_q == S_CCALC) && (wait_q == 6'(L_CELL - 1));
   if (!PL && !FX) begin : g_div
-    wire point_start = (state_q == S_CHAIN) && (wait_q == 6'(L_CHAIN - 1));
-    wire cell_start = (state_q == S_CCALC) && (wait_q == 6'(L_CELL - 1));
     fp32_div_iter #(.LATENCY(L_FDIV)) u_div_x (
       .clk_i, .rst_ni, .start_i(point_start || cell_start),
       .a_i(cell_start ? zsum_rd_q[31:0] : px_q),
@@ -118,9 +117,22 @@ module og_kernel #(
       .y_o(qx));
     fp32_div_iter #(.LATENCY(L_FDIV)) u_div_y (
       .clk_i, .rst_ni, .start_i(point_start), .a_i(py_q), .b_i(height_q), .y_o(qy));
-  end else begin : g_no_div
+    assign iqx = '0;
+    assign iqy = '0;
+  end else if (!PL) begin : g_idiv
+    int_div_iter #(.WIDTH(48), .LATENCY(L_SDIV48)) u_div_x (
+      .clk_i, .rst_ni, .start_i(point_start || cell_start),
+      .num_i(cell_start ? 48'(zsum_rd_q) : cell_coord_fx_num(px_q)),
+      .den_i(cell_start ? 48'(zcnt_rd_q) : cell_coord_fx_den(width_q)),
+      .quo_o(iqx));
+    int_div_iter #(.WIDTH(48), .LATENCY(L_SDIV48)) u_div_y (
+      .clk_i, .rst_ni, .start_i(point_start), .num_i(cell_coord_fx_num(py_q)),
+      .den_i(cell_coord_fx_den(height_q)), .quo_o(iqy));
     assign qx = '0;
     assign qy = '0;
+  end else begin : g_no_div
+    assign {qx, qy} = '0;
+    assign {iqx, iqy} = '0;
   end
 
   wire in_hs = s_axis_tvalid_i && s_axis_tready_o;
@@ -310,8 +322,8 @@ module og_kernel #(
         S_CHAIN: begin
           if (in_hs) begin pz_q <= s_axis_tdata_i; z_have_q <= 1'b1; end
           if (!PL && wait_q == 0 && (z_have_q || in_hs)) begin
-            cx = FX ? cell_coord_fx(px_q, width_q, gw_q) : cell_coord(qx, gwf_q, gw_q);
-            cy = FX ? cell_coord_fx(py_q, height_q, gh_q) : cell_coord(qy, ghf_q, gh_q);
+            cx = FX ? cell_coord_fx(iqx, gw_q) : cell_coord(qx, gwf_q, gw_q);
+            cy = FX ? cell_coord_fx(iqy, gh_q) : cell_coord(qy, ghf_q, gh_q);
             cx_q <= cx[GRID_LOG2-1:0];
             cy_q <= cy[GRID_LOG2-1:0];
             state_q <= (cx[32] && cy[32]) ? S_BRAM : S_PLOOP;
@@ -335,7 +347,7 @@ module og_kernel #(
           if (zcnt_rd_q == 0) begin
             if (out_hs) state_q <= S_CLOOP;
           end else if (!PL && wait_q == 0) begin
-            active_q <= FX ? active_fx(zsum_rd_q, zcnt_rd_q, zmin_rd_q, thr_q)
+            active_q <= FX ? active_fx(ZW'(iqx), zmin_rd_q, thr_q)  // iqx: the mean
                               : fp_lt(thr_q, fp_sub(qx, zmin_rd_q));  // qx: the mean
             state_q <= S_COUT;
           end

@@ -77,19 +77,29 @@ module pf_kernel #(
   wire [2*GRID_LOG2-1:0] addr = (state_q == S_PPTS) ? dl_addr_q[L_CHAIN-1] : {cy_q, cx_q};
 
 
-  // The sequential float datapath's dividers, multi-cycle (fp32_div_iter), started in
-  // the point chain's first cycle. The pipelined build divides in fp_div, a quotient
-  // every cycle; the Q16.16 one in cell_coord_fx.
+  // The sequential datapaths' dividers, multi-cycle (fp32_div_iter for float32,
+  // int_div_iter for Q16.16), started in the point chain's first cycle. The pipelined
+  // build divides in fp_div, a quotient every cycle.
   logic [31:0] qx, qy;
+  logic [47:0] iqx, iqy;
+  wire point_start = (state_q == S_CHAIN) && (wait_q == 6'(L_CHAIN - 1));
   if (!PL && !FX) begin : g_div
-    wire point_start = (state_q == S_CHAIN) && (wait_q == 6'(L_CHAIN - 1));
     fp32_div_iter #(.LATENCY(L_FDIV)) u_div_x (
       .clk_i, .rst_ni, .start_i(point_start), .a_i(px_q), .b_i(width_q), .y_o(qx));
     fp32_div_iter #(.LATENCY(L_FDIV)) u_div_y (
       .clk_i, .rst_ni, .start_i(point_start), .a_i(py_q), .b_i(height_q), .y_o(qy));
+    assign {iqx, iqy} = '0;
+  end else if (!PL) begin : g_idiv
+    int_div_iter #(.WIDTH(48), .LATENCY(L_SDIV48)) u_div_x (
+      .clk_i, .rst_ni, .start_i(point_start), .num_i(cell_coord_fx_num(px_q)),
+      .den_i(cell_coord_fx_den(width_q)), .quo_o(iqx));
+    int_div_iter #(.WIDTH(48), .LATENCY(L_SDIV48)) u_div_y (
+      .clk_i, .rst_ni, .start_i(point_start), .num_i(cell_coord_fx_num(py_q)),
+      .den_i(cell_coord_fx_den(height_q)), .quo_o(iqy));
+    assign {qx, qy} = '0;
   end else begin : g_no_div
-    assign qx = '0;
-    assign qy = '0;
+    assign {qx, qy} = '0;
+    assign {iqx, iqy} = '0;
   end
 
   wire in_hs = s_axis_tvalid_i && s_axis_tready_o;
@@ -236,8 +246,8 @@ module pf_kernel #(
         S_CHAIN: begin
           if (in_hs) begin pz_q <= s_axis_tdata_i; z_have_q <= 1'b1; end
           if (wait_q == 0 && (z_have_q || in_hs)) begin
-            cx = FX ? cell_coord_fx(px_q, width_q, gw_q) : cell_coord(qx, gwf_q, gw_q);
-            cy = FX ? cell_coord_fx(py_q, height_q, gh_q) : cell_coord(qy, ghf_q, gh_q);
+            cx = FX ? cell_coord_fx(iqx, gw_q) : cell_coord(qx, gwf_q, gw_q);
+            cy = FX ? cell_coord_fx(iqy, gh_q) : cell_coord(qy, ghf_q, gh_q);
             cx_q <= cx[GRID_LOG2-1:0];
             cy_q <= cy[GRID_LOG2-1:0];
             state_q <= (cx[32] && cy[32]) ? S_BRAM : S_PLOOP;
