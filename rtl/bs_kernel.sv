@@ -71,20 +71,23 @@ module bs_kernel #(
   // issues them together; x's and y's dividers then serve each point's two (the
   // configuration and the points never overlap, and HLS binds one fdiv core to
   // operations in different states the same way).
+  // Their dividends are registers: s = v + extent/2 is taken as the point's y arrives,
+  // extent - box as the configuration's last word does. (As wires, Verilator would
+  // evaluate their float adds every cycle.)
   wire cfg_start = (state_q == S_CALC) && (wait_q == 6'(L_CFG - 1));
   wire point_start = (state_q == S_CHAIN) && (wait_q == 6'(L_CHAIN - 1));
-  wire [31:0] sx = fp_add(px_q, halfx_q), sy = fp_add(py_q, halfy_q);
+  logic [31:0] sx_q, sy_q, spanx_q, spany_q;
   logic [31:0] qx, qy, qkx, qky;
   fp32_div_iter #(.LATENCY(L_FDIV)) u_div_x (
-    .clk_i, .rst_ni, .start_i(cfg_start || point_start), .a_i(cfg_start ? boxw_q : sx),
+    .clk_i, .rst_ni, .start_i(cfg_start || point_start), .a_i(cfg_start ? boxw_q : sx_q),
     .b_i(step_q), .y_o(qx));
   fp32_div_iter #(.LATENCY(L_FDIV)) u_div_y (
-    .clk_i, .rst_ni, .start_i(cfg_start || point_start), .a_i(cfg_start ? boxh_q : sy),
+    .clk_i, .rst_ni, .start_i(cfg_start || point_start), .a_i(cfg_start ? boxh_q : sy_q),
     .b_i(step_q), .y_o(qy));
   fp32_div_iter #(.LATENCY(L_FDIV)) u_div_kx (
-    .clk_i, .rst_ni, .start_i(cfg_start), .a_i(fp_sub(width_q, boxw_q)), .b_i(step_q), .y_o(qkx));
+    .clk_i, .rst_ni, .start_i(cfg_start), .a_i(spanx_q), .b_i(step_q), .y_o(qkx));
   fp32_div_iter #(.LATENCY(L_FDIV)) u_div_ky (
-    .clk_i, .rst_ni, .start_i(cfg_start), .a_i(fp_sub(height_q, boxh_q)), .b_i(step_q), .y_o(qky));
+    .clk_i, .rst_ni, .start_i(cfg_start), .a_i(spany_q), .b_i(step_q), .y_o(qky));
 
   wire in_hs = s_axis_tvalid_i && s_axis_tready_o;
   wire out_hs = m_axis_tvalid_o && m_axis_tready_i;
@@ -117,6 +120,7 @@ module bs_kernel #(
       z_have_q <= 1'b0;
       {width_q, height_q, boxw_q, boxh_q, step_q, n_q} <= '0;
       {halfx_q, halfy_q, remx_q, remy_q, mx_q, my_q, kx_q, ky_q} <= '0;
+      {sx_q, sy_q, spanx_q, spany_q} <= '0;
       {px_q, py_q, pz_q, i_q, count_q} <= '0;
       {xlo_q, xhi_q, ylo_q, yhi_q, xid_q, yid_q, row_q} <= '0;
     end else begin
@@ -134,6 +138,8 @@ module bs_kernel #(
           cfg_idx_q <= cfg_idx_q + 1;
           if (cfg_idx_q == 3'd5) begin
             cfg_idx_q <= '0;
+            spanx_q <= fp_sub(width_q, boxw_q);
+            spany_q <= fp_sub(height_q, boxh_q);
             state_q <= S_CALC;
             wait_q <= 6'(L_CFG - 1);
           end
@@ -156,6 +162,8 @@ module bs_kernel #(
         S_RX: if (in_hs) begin px_q <= s_axis_tdata_i; state_q <= S_RY; end
         S_RY: if (in_hs) begin
           py_q <= s_axis_tdata_i;
+          sx_q <= fp_add(px_q, halfx_q);
+          sy_q <= fp_add(s_axis_tdata_i, halfy_q);
           z_have_q <= 1'b0;
           state_q <= S_CHAIN;
           wait_q <= 6'(L_CHAIN - 1);
@@ -163,8 +171,8 @@ module bs_kernel #(
         S_CHAIN: begin
           if (in_hs) begin pz_q <= s_axis_tdata_i; z_have_q <= 1'b1; end
           if (wait_q == 0 && (z_have_q || in_hs)) begin
-            rx = box_range(sx, qx, step_q, remx_q, mx_q, kx_q);
-            ry = box_range(sy, qy, step_q, remy_q, my_q, ky_q);
+            rx = box_range(sx_q, qx, step_q, remx_q, mx_q, kx_q);
+            ry = box_range(sy_q, qy, step_q, remy_q, my_q, ky_q);
             {xlo_q, xhi_q} <= rx;
             {ylo_q, yhi_q} <= ry;
             xid_q <= rx[63:32];

@@ -6,7 +6,7 @@
 // fp_div_finish for exceptions and rounding).
 //
 // start_i in a cycle takes a_i and b_i at its end; y_o is the quotient from the
-// LATENCY-th cycle after that one until the next start, as a kernel's schedule reads an
+// LATENCY-th cycle after that one until the next quotient, as a kernel's schedule reads an
 // operator's result LATENCY cycles after it issues it (hls/schedule.h).
 module fp32_div_iter #(
   parameter int LATENCY = 15  // hls/schedule.h: fdiv
@@ -29,6 +29,7 @@ module fp32_div_iter #(
   logic [24:0] r_q;
   logic [26:0] q_q;
   logic [4:0] left_q;  // quotient bits still to compute
+  logic [31:0] y_q;    // the core's output register, loaded with the last bits
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     logic [24:0] r, d;
@@ -39,6 +40,7 @@ module fp32_div_iter #(
       r_q <= '0;
       q_q <= '0;
       left_q <= '0;
+      y_q <= '0;
     end else if (start_i) begin
       a_q <= a_i;
       b_q <= b_i;
@@ -54,16 +56,15 @@ module fp32_div_iter #(
         if (left != 0) begin
           q = {q[25:0], r >= d};
           if (q[0]) r = r - d;
-          r = r << 1;
+          r = r << 1;  // after the last bit too: r < d < 2^24 before it, so r != 0 is kept
           left = left - 5'd1;
         end
       r_q <= r;
       q_q <= q;
       left_q <= left;
+      if (left == 0) y_q <= fp_div_finish(a_q, b_q, q, r != 0);
     end
   end
+  assign y_o = y_q;
 
-  // Unlike fp_div, r is shifted after the last bit too: it stays below 2^25 (r < d <
-  // 2^24 before the shift), so r != 0, all that is read of it, is unchanged.
-  assign y_o = fp_div_finish(a_q, b_q, q_q, r_q != 0);
 endmodule

@@ -102,18 +102,21 @@ module og_kernel #(
 
   // The sequential datapaths' dividers, multi-cycle (fp32_div_iter for float32,
   // int_div_iter for Q16.16): x's and y's start in the point chain's first cycle; x's
-  // also divides the cell's height sum by its count from the cell chain's first cycle
+  // also divides the cell's height sum by its count, from the cell chain's second cycle
   // (the two loops never overlap, and HLS binds one divider to operations in different
   // states the same way). The pipelined build divides in fp_div, a quotient every cycle.
   logic [31:0] qx, qy;
   logic [47:0] iqx, iqy;
   wire point_start = (state_q == S_CHAIN) && (wait_q == 6'(L_CHAIN - 1));
-  wire cell_start = (state_q == S_CCALC) && (wait_q == 6'(L_CELL - 1));
+  // In float32 the cell's count is converted (sitofp, its chain's first operation) into
+  // a register in the cell chain's first cycle, and the division starts in its second.
+  wire cell_start = (state_q == S_CCALC) && (wait_q == 6'(FX ? L_CELL - 1 : L_CELL - 2));
+  logic [31:0] count_f_q;
   if (!PL && !FX) begin : g_div
     fp32_div_iter #(.LATENCY(L_FDIV)) u_div_x (
       .clk_i, .rst_ni, .start_i(point_start || cell_start),
       .a_i(cell_start ? zsum_rd_q[31:0] : px_q),
-      .b_i(cell_start ? fp_from_int(zcnt_rd_q) : width_q),
+      .b_i(cell_start ? count_f_q : width_q),
       .y_o(qx));
     fp32_div_iter #(.LATENCY(L_FDIV)) u_div_y (
       .clk_i, .rst_ni, .start_i(point_start), .a_i(py_q), .b_i(height_q), .y_o(qy));
@@ -342,6 +345,7 @@ module og_kernel #(
         S_ROW: state_q <= S_CRD;
         S_CRD: begin state_q <= S_CCALC; wait_q <= 6'(L_CELL - 1); end
         S_CCALC: begin
+          if (!PL && !FX && wait_q == 6'(L_CELL - 1)) count_f_q <= fp_from_int(zcnt_rd_q);
           // An empty cell is inactive and skips the division (the branch the HLS code
           // takes): its 0 goes out from this state.
           if (zcnt_rd_q == 0) begin
