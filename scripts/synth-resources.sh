@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Synthesises every kernel configuration the shipped experiments, sweeps and study use
 # with yosys synth_xilinx, into results/resources/ (commit what it adds). Only what is
-# missing for the current RTL (a kernel's file and what it includes) runs: an unchanged
-# kernel takes no time, a changed float32 kernel minutes (bs_kernel about 17 on this
-# 2-core machine).
+# missing for the current RTL (a kernel's file, what it includes and the rtl/ modules it
+# instantiates) runs: an unchanged kernel takes no time, a changed float32 kernel a few
+# minutes on this 2-core machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh >/dev/null
