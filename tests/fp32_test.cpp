@@ -9,6 +9,7 @@
 #include "Vfp32_div_iter.h"
 #include "Vfp32_ops.h"
 #include "hls/fp32.h"
+#include "tests/clocked.h"
 
 namespace {
 
@@ -95,19 +96,7 @@ TEST_F(Fp32Ops, RandomMetreScaleValues) {
 class Fp32DivIter : public ::testing::Test {
  protected:
   static constexpr int kLatency = 15;  // the module's default, hls/schedule.h's fdiv
-  Fp32DivIter() {
-    dut_.rst_ni = 0;
-    dut_.clk_i = 0;
-    dut_.eval();
-    dut_.rst_ni = 1;
-    dut_.eval();
-  }
-  void cycle() {
-    dut_.clk_i = 1;
-    dut_.eval();
-    dut_.clk_i = 0;
-    dut_.eval();
-  }
+  void cycle() { rtl_.cycle(); }
   void start(uint32_t a, uint32_t b) {
     dut_.start_i = 1;
     dut_.a_i = a;
@@ -132,7 +121,8 @@ class Fp32DivIter : public ::testing::Test {
     for (int i = 0; i < 5; ++i) cycle();
     ASSERT_EQ(dut_.y_o, r) << "the quotient must hold until the next start";
   }
-  Vfp32_div_iter dut_;
+  Clocked<Vfp32_div_iter> rtl_;
+  Vfp32_div_iter& dut_ = rtl_.dut;
 };
 
 TEST_F(Fp32DivIter, SpecialValues) {

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "Vint_div_iter.h"
+#include "tests/clocked.h"
 
 namespace {
 
@@ -20,18 +21,7 @@ int64_t sign48(uint64_t v) {
 
 class IntDivIter : public ::testing::Test {
  protected:
-  IntDivIter() {
-    dut_.rst_ni = 0;
-    dut_.eval();
-    dut_.rst_ni = 1;
-    dut_.eval();
-  }
-  void cycle() {
-    dut_.clk_i = 1;
-    dut_.eval();
-    dut_.clk_i = 0;
-    dut_.eval();
-  }
+  void cycle() { rtl_.cycle(); }
   uint64_t divide(int64_t num, int64_t den) {
     dut_.start_i = 1;
     dut_.num_i = uint64_t(num) & kMask;
@@ -51,7 +41,8 @@ class IntDivIter : public ::testing::Test {
   void check(int64_t num, int64_t den) {
     ASSERT_EQ(divide(num, den), expected(num, den)) << num << " / " << den;
   }
-  Vint_div_iter dut_;
+  Clocked<Vint_div_iter> rtl_;
+  Vint_div_iter& dut_ = rtl_.dut;
 };
 
 }  // namespace
