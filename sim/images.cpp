@@ -21,8 +21,11 @@ void write_map_png(const std::string& path, const std::vector<sw::Point2>& map, 
   for (const auto& p : reference) extend(p.x, p.y);
   if (x0 > x1) throw std::runtime_error("nothing to draw");
   const double margin = 1.0;
+  // A run that lost track can spread over kilometres: it is drawn coarser, at most
+  // kMaxSide pixels a side, rather than refused (its report is still worth reading).
+  constexpr int kMaxSide = 8000;
+  mpp = std::max(mpp, (std::max(x1 - x0, y1 - y0) + 2 * margin) / (kMaxSide - 1));
   const int w = int((x1 - x0 + 2 * margin) / mpp) + 1, h = int((y1 - y0 + 2 * margin) / mpp) + 1;
-  if (w > 8000 || h > 8000) throw std::runtime_error("map image would be too large");
   std::vector<uint8_t> rgb(size_t(w) * size_t(h) * 3, 255);
   auto plot = [&](double x, double y, uint8_t r, uint8_t g, uint8_t b) {
     const int px = int((x - x0 + margin) / mpp), py = h - 1 - int((y - y0 + margin) / mpp);
