@@ -50,20 +50,22 @@ module bs_kernel #(
   // boxes = floor((extent - box)/step) + 1, half = extent/2.
 
   // Equations 1-3 for one coordinate: the range of boxes [lo, hi] holding it, from
-  // s = v + extent/2 and the quotient s / step.
-  function automatic logic [63:0] box_range(input logic [31:0] s, input logic [31:0] s_over_step,
-                                            input logic [31:0] step, input logic [31:0] rem,
+  // s = v + extent/2, its box id = trunc(s / step) and r = s - id * step.
+  function automatic logic [63:0] box_range(input logic [31:0] s, input logic signed [31:0] id,
+                                            input logic [31:0] r, input logic [31:0] rem,
                                             input logic signed [31:0] m,
                                             input logic signed [31:0] k);
-    logic [31:0] r;
-    logic signed [31:0] id, overlap, lo, hi;
-    id = fp_to_int(s_over_step);
-    r = fp_sub(s, fp_mul(fp_from_int(id), step));
+    logic signed [31:0] overlap, lo, hi;
     overlap = fp_lt(r, rem) ? m : m - 1;
     lo = (id - overlap > 0) ? id - overlap : 32'sd0;
     hi = (id < k - 1) ? id : k - 1;
     // Left of the map (or NaN): the empty range [1, 0].
     box_range = (fp_lt(s, 32'b0) || fp_is_nan(s)) ? {32'sd1, 32'sd0} : {lo, hi};
+  endfunction
+
+  // -b, as fp_sub negates its subtrahend, so that fp_add(a, fp_neg(b)) is fp_sub(a, b).
+  function automatic logic [31:0] fp_neg(input logic [31:0] b);
+    fp_neg = fp_is_nan(b) ? b : {~b[31], b[30:0]};
   endfunction
 
   // Four multi-cycle dividers (fp32_div_iter), each started in the first cycle of the
@@ -110,9 +112,14 @@ module bs_kernel #(
 
   // The float chains are evaluated only in the cycle that latches them, once their
   // operands have been held for the chain's latency.
+  wire cfg_last = (state_q == S_CFG) && in_hs && (cfg_idx_q == 3'd5);
+  wire point_y = (state_q == S_RY) && in_hs;
+  wire quot_rem = (state_q == S_CALC || state_q == S_CHAIN) && (wait_q == 0);
+
   always_ff @(posedge clk_i or negedge rst_ni) begin
-    logic signed [31:0] mx, my;
     logic [63:0] rx, ry;
+    logic [31:0] add_x, add_y, rem_x, rem_y;
+    logic signed [31:0] id_x, id_y;
     if (!rst_ni) begin
       state_q <= S_CFG;
       cfg_idx_q <= '0;
@@ -124,6 +131,24 @@ module bs_kernel #(
       {px_q, py_q, pz_q, i_q, count_q} <= '0;
       {xlo_q, xhi_q, ylo_q, yhi_q, xid_q, yid_q, row_q} <= '0;
     end else begin
+      // The float units shared across states that never overlap, as HLS binds one core to
+      // operations in different states: each is one call below, its operands chosen by
+      // the state. Per dimension, one adder takes extent - box as the configuration's last
+      // word arrives and v + extent/2 as a point's y does; one fptosi, sitofp, fmul and
+      // fsub take the configuration's m = trunc(box / step) and box - m * step, and each
+      // point's id = trunc(s / step) and s - id * step. (Each call runs only in its states,
+      // so Verilator does not evaluate them every cycle.)
+      {add_x, add_y, rem_x, rem_y, id_x, id_y} = '0;
+      if (cfg_last || point_y) begin
+        add_x = fp_add(cfg_last ? width_q : px_q, cfg_last ? fp_neg(boxw_q) : halfx_q);
+        add_y = fp_add(cfg_last ? height_q : s_axis_tdata_i, cfg_last ? fp_neg(boxh_q) : halfy_q);
+      end
+      if (quot_rem) begin
+        id_x = fp_to_int(qx);
+        id_y = fp_to_int(qy);
+        rem_x = fp_sub((state_q == S_CALC) ? boxw_q : sx_q, fp_mul(fp_from_int(id_x), step_q));
+        rem_y = fp_sub((state_q == S_CALC) ? boxh_q : sy_q, fp_mul(fp_from_int(id_y), step_q));
+      end
       wait_q <= (wait_q != 0) ? wait_q - 1 : 6'd0;
       unique case (state_q)
         S_CFG: if (in_hs) begin
@@ -138,21 +163,19 @@ module bs_kernel #(
           cfg_idx_q <= cfg_idx_q + 1;
           if (cfg_idx_q == 3'd5) begin
             cfg_idx_q <= '0;
-            spanx_q <= fp_sub(width_q, boxw_q);
-            spany_q <= fp_sub(height_q, boxh_q);
+            spanx_q <= add_x;
+            spany_q <= add_y;
             state_q <= S_CALC;
             wait_q <= 6'(L_CFG - 1);
           end
         end
         S_CALC: if (wait_q == 0) begin
-          mx = fp_to_int(qx);
-          my = fp_to_int(qy);
           halfx_q <= fp_mul(width_q, HALF);
           halfy_q <= fp_mul(height_q, HALF);
-          mx_q <= mx;
-          my_q <= my;
-          remx_q <= fp_sub(boxw_q, fp_mul(fp_from_int(mx), step_q));
-          remy_q <= fp_sub(boxh_q, fp_mul(fp_from_int(my), step_q));
+          mx_q <= id_x;
+          my_q <= id_y;
+          remx_q <= rem_x;
+          remy_q <= rem_y;
           kx_q <= fp_to_int(qkx) + 1;
           ky_q <= fp_to_int(qky) + 1;
           i_q <= '0;
@@ -162,8 +185,8 @@ module bs_kernel #(
         S_RX: if (in_hs) begin px_q <= s_axis_tdata_i; state_q <= S_RY; end
         S_RY: if (in_hs) begin
           py_q <= s_axis_tdata_i;
-          sx_q <= fp_add(px_q, halfx_q);
-          sy_q <= fp_add(s_axis_tdata_i, halfy_q);
+          sx_q <= add_x;
+          sy_q <= add_y;
           z_have_q <= 1'b0;
           state_q <= S_CHAIN;
           wait_q <= 6'(L_CHAIN - 1);
@@ -171,8 +194,8 @@ module bs_kernel #(
         S_CHAIN: begin
           if (in_hs) begin pz_q <= s_axis_tdata_i; z_have_q <= 1'b1; end
           if (wait_q == 0 && (z_have_q || in_hs)) begin
-            rx = box_range(sx_q, qx, step_q, remx_q, mx_q, kx_q);
-            ry = box_range(sy_q, qy, step_q, remy_q, my_q, ky_q);
+            rx = box_range(sx_q, id_x, rem_x, remx_q, mx_q, kx_q);
+            ry = box_range(sy_q, id_y, rem_y, remy_q, my_q, ky_q);
             {xlo_q, xhi_q} <= rx;
             {ylo_q, yhi_q} <= ry;
             xid_q <= rx[63:32];

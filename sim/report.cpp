@@ -269,8 +269,9 @@ void reproduce(const std::string& paper, const std::string& dir, const RunOption
         "not like for like, in two ways. Table III also holds the Xillybus core, which we do not synthesise (its "
         "netlist is not public). And our RTL keeps the HLS schedule's cycles with simpler operators. Its dividers "
         "are multi-cycle, two quotient bits a cycle, and serve divisions in states that never overlap, as HLS binds "
-        "its cores (rtl/fp32_div_iter.sv). Its other float32 operators are combinational, one per use, where HLS "
-        "shares pipelined operator cores and registers their stages. Hence more LUTs and far fewer flip-flops. "
+        "its cores (rtl/fp32_div_iter.sv). Its other float32 operators are combinational (bs shares its adders and "
+        "remainder units across states the same way; og and pf have one per use), where HLS shares pipelined "
+        "operator cores and registers their stages. Hence more LUTs and far fewer flip-flops. "
         "Nothing was fitted to these rows.\n";
   md += "\nSee `cabanes2019/report.md` for the run itself (stages, kernel cycles, bus traffic).\n";
 
