@@ -66,15 +66,16 @@ TEST_F(IntDivIter, RandomOperandsAndTheKernelsShapes) {
   }
 }
 
-TEST_F(IntDivIter, ReadyExactlyAtItsLatency) {
-  // 48 quotient bits at one a cycle: one cycle short, the last bit is still missing.
+TEST_F(IntDivIter, ReadyWithinItsLatencyNotBeforeItsBits) {
+  // A bit a cycle: 48 cycles after the start the quotient's last bit is still missing;
+  // by sdiv48's 52 it is there.
   dut_.start_i = 1;
   dut_.num_i = 1000001;
   dut_.den_i = 1;
   cycle();
   dut_.start_i = 0;
-  for (int i = 1; i < kLatency - 4; ++i) cycle();
+  for (int i = 1; i < 48; ++i) cycle();
   EXPECT_NE(dut_.quo_o & kMask, 1000001u);
-  for (int i = kLatency - 4; i < kLatency; ++i) cycle();
+  for (int i = 48; i < kLatency; ++i) cycle();
   EXPECT_EQ(dut_.quo_o & kMask, 1000001u);
 }
