@@ -118,8 +118,12 @@ target_link_libraries(bench_kernel_stepping PRIVATE cosim_sim)
 # suite leaves it out: run it with  ctest --test-dir build -L slow
 find_program(YOSYS yosys)
 if(YOSYS)
-  # The kernels' shared modules (the resource flow reads just those a kernel instantiates).
-  set(read_library "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl ${CMAKE_SOURCE_DIR}/rtl/fp32_div_iter.sv ${CMAKE_SOURCE_DIR}/rtl/int_div_iter.sv")
+  # Every rtl/ module that is not a kernel (the resource flow reads just those a kernel
+  # instantiates).
+  file(GLOB rtl_library CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/*.sv)
+  list(FILTER rtl_library EXCLUDE REGEX "_kernel\\.sv$")
+  list(JOIN rtl_library " " rtl_library)
+  set(read_library "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl ${rtl_library}")
   foreach(kernel og pf bs edt)
     set(read "${read_library}; read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl ${CMAKE_SOURCE_DIR}/rtl/${kernel}_kernel.sv; hierarchy -check -top ${kernel}_kernel")
     add_test(NAME Rtl.ReadByYosys.${kernel} COMMAND ${YOSYS} -q -p "${read}")

@@ -63,11 +63,6 @@ module bs_kernel #(
     box_range = (fp_lt(s, 32'b0) || fp_is_nan(s)) ? {32'sd1, 32'sd0} : {lo, hi};
   endfunction
 
-  // -b, as fp_sub negates its subtrahend, so that fp_add(a, fp_neg(b)) is fp_sub(a, b).
-  function automatic logic [31:0] fp_neg(input logic [31:0] b);
-    fp_neg = fp_is_nan(b) ? b : {~b[31], b[30:0]};
-  endfunction
-
   // Four multi-cycle dividers (fp32_div_iter), each started in the first cycle of the
   // chain that needs it. The configuration's four divisions are independent, so HLS
   // issues them together; x's and y's dividers then serve each point's two (the

@@ -81,8 +81,14 @@ function automatic logic [31:0] fp_add(input logic [31:0] a, input logic [31:0] 
   else fp_add = fp_round_pack(x[31], 12'(x[30:23]) - 12'(lz), diff << lz);
 endfunction
 
+// -b (a NaN stays as it is), so that fp_add(a, fp_neg(b)) is fp_sub(a, b): a kernel
+// sharing one adder between sums and differences negates its operand with it.
+function automatic logic [31:0] fp_neg(input logic [31:0] b);
+  fp_neg = fp_is_nan(b) ? b : {~b[31], b[30:0]};
+endfunction
+
 function automatic logic [31:0] fp_sub(input logic [31:0] a, input logic [31:0] b);
-  fp_sub = fp_add(a, fp_is_nan(b) ? b : {~b[31], b[30:0]});
+  fp_sub = fp_add(a, fp_neg(b));
 endfunction
 
 function automatic logic [31:0] fp_mul(input logic [31:0] a, input logic [31:0] b);

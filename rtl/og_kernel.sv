@@ -120,8 +120,7 @@ module og_kernel #(
       .y_o(qx));
     fp32_div_iter #(.LATENCY(L_FDIV)) u_div_y (
       .clk_i, .rst_ni, .start_i(point_start), .a_i(py_q), .b_i(height_q), .y_o(qy));
-    assign iqx = '0;
-    assign iqy = '0;
+    assign {iqx, iqy} = '0;
   end else if (!PL) begin : g_idiv
     int_div_iter #(.WIDTH(48), .LATENCY(L_SDIV48)) u_div_x (
       .clk_i, .rst_ni, .start_i(point_start || cell_start),
@@ -131,8 +130,7 @@ module og_kernel #(
     int_div_iter #(.WIDTH(48), .LATENCY(L_SDIV48)) u_div_y (
       .clk_i, .rst_ni, .start_i(point_start), .num_i(cell_coord_fx_num(py_q)),
       .den_i(cell_coord_fx_den(height_q)), .quo_o(iqy));
-    assign qx = '0;
-    assign qy = '0;
+    assign {qx, qy} = '0;
   end else begin : g_no_div
     assign {qx, qy} = '0;
     assign {iqx, iqy} = '0;
