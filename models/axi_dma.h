@@ -77,6 +77,7 @@ class AxiDma : public sc_core::sc_module, public MmioDevice {
 
  private:
   struct Channel {
+    explicit Channel(uint32_t register_base) : base(register_base) {}
     uint32_t base;               // 0x00 or 0x30
     bool busy = false;
     uint64_t received = 0;       // S2MM: bytes of the current packet so far

@@ -147,6 +147,7 @@ Param Section::param(const std::string& key, double lo, double hi) {
   YAML::Node n = get(key, true);
   Param p;
   p.key = dotted(key);
+  p.where = where(n);
   if (n.IsMap()) {
     Section s(file_, n, dotted(key), params_);
     p.value = s.number("value", lo, hi);

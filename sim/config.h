@@ -43,6 +43,7 @@ struct Param {
   std::string calibrated;  // id of the published figure it was fitted to, or empty
   std::string note;
   std::string key;         // dotted path, for the report
+  std::string where;       // file:line:column of its value, for errors found later
 };
 
 class Section {

@@ -138,6 +138,16 @@ Platform load_platform(const std::string& file, const TreeSource* source) {
     m.finish();
   }
   root.finish();
+  // The issues' rule: a platform fits at most two of its parameters to published figures,
+  // so that most of what it reports stays a prediction.
+  std::vector<const Param*> fitted;
+  for (const auto& q : p.params)
+    if (!q.calibrated.empty()) fitted.push_back(&q);
+  if (fitted.size() > 2)
+    throw ConfigError(fmt::format("{}: {}: a platform fits at most two parameters to published figures, "
+                                  "and {} and {} already are",
+                                  fitted[2]->where, fitted[2]->key, fitted[0]->key, fitted[1]->key),
+                      file, fitted[2]->key, "more than two calibrated parameters");
   return p;
 }
 

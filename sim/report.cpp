@@ -105,6 +105,24 @@ std::vector<Published> load_published(const std::string& file) {
   return out;
 }
 
+// Each must be one of the paper's published figures: a misspelt id would otherwise leave
+// that figure marked predicted.
+std::set<std::string> calibrated_figures(const std::vector<const Platform*>& platforms,
+                                         const std::vector<Published>& published, const std::string& published_file) {
+  std::set<std::string> ids, out;
+  for (const auto& p : published) ids.insert(p.id);
+  for (const auto* platform : platforms)
+    for (const auto& q : platform->params) {
+      if (q.calibrated.empty()) continue;
+      if (!ids.count(q.calibrated))
+        throw ConfigError(fmt::format("{}: {}.calibrated: '{}' is not a figure of {} (did you mean '{}'?)", q.where, q.key,
+                                      q.calibrated, published_file, closest(q.calibrated, ids)),
+                          platform->file, q.key, "calibrated to an unknown figure");
+      out.insert(q.calibrated);
+    }
+  return out;
+}
+
 namespace {
 
 // figures.json and the table of REPRODUCTION.md: each published figure the run computed,
@@ -143,14 +161,12 @@ void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
   const fs::path src = COSIM_SOURCE_DIR;
   const auto published = load_published((src / "configs/published/nus2024.yaml").string());
   const SlamExperiment e = load_slam_experiment((src / "configs/experiments/nus2024.yaml").string());
+  const std::set<std::string> calibrated =
+      calibrated_figures({&e.desktop, &e.kria, &e.esp32}, published, "configs/published/nus2024.yaml");
   StagedDir d(dir);
   const fs::path run = d.path() / "nus2024";
   fs::create_directories(run);
   const RunResult r = run_slam_experiment(e, o, run.string());
-  std::set<std::string> calibrated;
-  for (const auto* p : {&e.desktop, &e.kria, &e.esp32})
-    for (const auto& q : p->params)
-      if (!q.calibrated.empty()) calibrated.insert(q.calibrated);
   json figures = json::array();
   std::string md = "# Reproduction of the NUS document (Lynthia and Jain, 2023/24): SLAM on the desktop and the KV260\n\n";
   md += "Every simulated value comes from the models: the platforms' cost models charging what the SLAM executed, "
@@ -217,6 +233,8 @@ void reproduce(const std::string& paper, const std::string& dir, const RunOption
   const fs::path src = COSIM_SOURCE_DIR;
   const auto published = load_published((src / "configs/published/cabanes2019.yaml").string());
   const Experiment e = load_experiment((src / "configs/experiments/cabanes2019.yaml").string());
+  const std::set<std::string> calibrated =
+      calibrated_figures({&e.platform}, published, "configs/published/cabanes2019.yaml");
   // How much the figures owe to two readings of the paper the text leaves open: the
   // program's call granularity, and which points box slicing takes.
   struct Variant {
@@ -233,9 +251,6 @@ void reproduce(const std::string& paper, const std::string& dir, const RunOption
   const std::vector<RunResult> results = run_isolated(runs, quiet);
   const RunResult& r = results[0];
 
-  std::set<std::string> calibrated;
-  for (const auto& p : e.platform.params)
-    if (!p.calibrated.empty()) calibrated.insert(p.calibrated);
   json f = r.summary["figures"];
   f.update(kernel_resource_figures());
   json figures = json::array();

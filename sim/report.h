@@ -2,7 +2,9 @@
 // and REPRODUCTION.md. Every output directory is written under a temporary name and
 // renamed at the end, so a failed run leaves nothing half-written.
 #pragma once
+#include <set>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +27,10 @@ struct Published {
   double value;
 };
 std::vector<Published> load_published(const std::string& file);
+// The figures the platforms' parameters were fitted to; a ConfigError at the parameter if
+// one names no figure of `published` (read from published_file).
+std::set<std::string> calibrated_figures(const std::vector<const Platform*>& platforms,
+                                         const std::vector<Published>& published, const std::string& published_file);
 
 // Runs the paper's experiments and writes figures.json + REPRODUCTION.md (+ each run).
 void reproduce(const std::string& paper, const std::string& dir, const RunOptions& o);

@@ -763,7 +763,7 @@ int run_sweep(const Sweep& s, const std::string& dir_s, const SweepOptions& o) {
     const SweepPoint& p = s.points[i];
     md += fmt::format("| {} |", p.index);
     for (const auto& [k, v] : p.values) md += " " + v.Scalar() + " |";
-    double lat;
+    double lat = 0;
     const bool has_lat = out[i].status == "ok" && latency_of(i, lat);
     md += fmt::format(" {}{} | {} |", out[i].status, out[i].error.empty() ? "" : " (" + out[i].error + ")",
                       has_lat ? fmt::format("{:.4g}", lat) : "");

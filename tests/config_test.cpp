@@ -8,6 +8,7 @@
 #include <regex>
 
 #include "sim/experiment.h"
+#include "sim/report.h"
 
 namespace fs = std::filesystem;
 
@@ -73,4 +74,55 @@ TEST(Config, CliExitsTwoAndWritesNothing) {
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 2);
   EXPECT_FALSE(fs::exists(out));
+}
+
+namespace {
+
+// A copy of the ZedBoard platform with one edit, and the shipped experiment pointing at it,
+// both in a temporary directory; returns the experiment's path.
+std::string platform_variant(const std::string& from, const std::string& to) {
+  std::ifstream in("configs/platforms/zedboard.yaml");
+  std::string s(std::istreambuf_iterator<char>(in), {});
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  s.replace(at, from.size(), to);
+  const fs::path dir = fs::temp_directory_path() /
+                       (std::string("cosim-platform-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::create_directories(dir);
+  std::ofstream(dir / "zedboard.yaml") << s;
+  std::string e = experiment_text();
+  const std::string plat = "platform: ../platforms/zedboard.yaml";
+  EXPECT_NE(e.find(plat), std::string::npos);
+  e.replace(e.find(plat), plat.size(), "platform: " + (dir / "zedboard.yaml").string());
+  std::ofstream(dir / "experiment.yaml") << e;
+  return (dir / "experiment.yaml").string();
+}
+
+}  // namespace
+
+TEST(Config, AThirdCalibratedParameterIsRefused) {
+  const auto msg = load_error(platform_variant(
+      "copy_mb_s:\n    value: 300\n    source: \"assumed: A9 memcpy into the driver's coherent DMA buffers\"",
+      "copy_mb_s:\n    value: 300\n    calibrated: p1.hw.pf_ms"));
+  EXPECT_TRUE(std::regex_search(
+      msg, std::regex(R"(zedboard\.yaml:\d+:\d+: xillybus\.copy_mb_s: a platform fits at most two parameters to published figures, and ps\.cpu\.cpi_scale and xillybus\.call_latency_us already are)")))
+      << msg;
+}
+
+TEST(Config, CalibrationToAnUnknownFigureIsRefused) {
+  const auto e = sim::load_experiment(platform_variant("calibrated: p1.hw.og_ms", "calibrated: p1.hw.og_msec"));
+  const auto published = sim::load_published("configs/published/cabanes2019.yaml");
+  std::string msg;
+  try {
+    sim::calibrated_figures({&e.platform}, published, "cabanes2019.yaml");
+  } catch (const sim::ConfigError& x) {
+    msg = x.what();
+  }
+  EXPECT_TRUE(std::regex_search(
+      msg, std::regex(R"(zedboard\.yaml:\d+:\d+: xillybus\.call_latency_us\.calibrated: 'p1\.hw\.og_msec' is not a figure of cabanes2019\.yaml \(did you mean 'p1\.hw\.og_ms'\?\))")))
+      << msg;
+  // The shipped platform's calibrations name real figures.
+  const auto shipped = sim::load_experiment("configs/experiments/cabanes2019.yaml");
+  EXPECT_EQ(sim::calibrated_figures({&shipped.platform}, published, "cabanes2019.yaml"),
+            (std::set<std::string>{"p1.sw.og_pf_ms", "p1.hw.og_ms"}));
 }

@@ -29,10 +29,14 @@ void check_split(const std::string& kernel, const std::string& integration, uint
   EXPECT_GT(f["compute_us"].get<double>(), 0);
   EXPECT_LE(f["cpu_busy_us"].get<double>(), f["total_us"].get<double>() + 1e-6);
   EXPECT_TRUE(s["checks"]["output_matches_golden"].get<bool>());
-  if (integration == "axi_dma") EXPECT_GT(f["cache_us"].get<double>(), 0);
-  else EXPECT_EQ(f["cache_us"].get<double>(), 0) << integration;
-  if (integration == "axis_fifo")  // every word in and out is a 150 ns register access
+  if (integration == "axi_dma") {
+    EXPECT_GT(f["cache_us"].get<double>(), 0);
+  } else {
+    EXPECT_EQ(f["cache_us"].get<double>(), 0) << integration;
+  }
+  if (integration == "axis_fifo") {  // every word in and out is a 150 ns register access
     EXPECT_GT(f["cpu_busy_us"].get<double>(), 0.150 * double(s["offload"]["words_in"].get<uint64_t>()));
+  }
 }
 
 }  // namespace
