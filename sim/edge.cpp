@@ -159,7 +159,7 @@ int run_esp32_client(const Esp32ClientOptions& o) {
       return 1;
     }
     double x = 0, y = 0;
-    std::sscanf(pose->body.c_str(), "{\"scan\":%*ld,\"x\":%lf,\"y\":%lf", &x, &y);
+    std::sscanf(pose->body.c_str(), "{\"scan\":%*d,\"x\":%lf,\"y\":%lf", &x, &y);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     fmt::print("I example: Pose X: {:.6f}\nI example: Pose Y: {:.6f}\nI example: host round trip {:.1f} ms (measured, not simulated)\n",
                x, y, ms);

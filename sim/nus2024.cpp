@@ -414,6 +414,7 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
     // The algorithm alone: Meijster's exact linear-time EDT in place of the bounded one.
     const double exact = seconds(cpu, sw::edt_exact_ops(prof.edt_cells));
     return json{{"functions", f}, {"total_s", total}, {"edt2_s", f["euclidean_distance_transform2"]},
+                {"edt_fine_grids_s", seconds(cpu, prof.edt_fine)},
                 {"edt2_share", f["euclidean_distance_transform2"].get<double>() / total},
                 {"exact_edt_s", exact}, {"total_with_exact_edt_s", total - f["euclidean_distance_transform2"].get<double>() + exact}};
   };
@@ -476,6 +477,10 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
   // The KV260 + EDT IP, by the document's method (its Table 9) from these numbers...
   const double scans = double(log.scans.size());
   const double doc_method = kria["total_s"].get<double>() - kria["edt2_s"].get<double>() + scans * (scan_s + hls_small_s);
+  // The same if only the fine grids' transform went to the IP, the coarse one staying on
+  // the A53 (one reading of Figure 9's two transforms; see REPRODUCTION.md).
+  const double doc_method_fine_only =
+      kria["total_s"].get<double>() - kria["edt_fine_grids_s"].get<double>() + scans * (scan_s + hls_small_s);
   // ...and for the grids the SLAM really transforms: each one moved by the DMA (its time
   // scaled from the 400 x 400 round trip) and run by the IP at its full size.
   const double per_word_s = scan_s / double(scan_words);
@@ -494,7 +499,8 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
   s["accelerator"] = {{"integration", e.integration}, {"dma_demo_s", demo_s}, {"dma_ns_per_word", ns_per_word}, {"dma_scan_round_trip_s", scan_s},
                       {"edt_latency_small_map_s", hls_small_s}, {"edt_kernel_cycles_all_grids", kernel_cycles},
                       {"edt_latency_mean_per_grid_s", calls ? double(kernel_cycles) * period / double(calls) : 0},
-                      {"total_document_method_s", doc_method}, {"total_full_size_s", full_size},
+                      {"total_document_method_s", doc_method}, {"total_document_method_fine_only_s", doc_method_fine_only},
+                      {"total_full_size_s", full_size},
                       {"cosim_offload", {{"grid", fmt::format("{}x{}", side, side)},
                                          {"seconds", offload["seconds"]},
                                          {"ip_model_seconds", crops[1]["seconds"]},

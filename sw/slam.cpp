@@ -81,6 +81,7 @@ LocalGrid Slam::occupancy_grid(const std::vector<Point2>& pts, double pixel) {
     case EdtKind::exact: g.metric = edt_exact(g.occupied, p_.max_dist, &edt_ops); break;
   }
   profile_.edt += edt_ops.ops;
+  if (pixel < p_.pixel) profile_.edt_fine += edt_ops.ops;
   return g;
 }
 

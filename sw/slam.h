@@ -53,6 +53,9 @@ struct LocalGrid {
 // What one SLAM step executed, by function, for the profile (the document's Figure 9).
 struct SlamProfile {
   OpMix read_scan, extract_local_map, occupancy_grid, edt, scan_match, map_update;
+  // The part of edt spent on the fine (pixel / 2) grids. Figure 9 names two transforms;
+  // if its euclidean_distance_transform2 is the fine grid's, this is what compares with it.
+  OpMix edt_fine;
   uint64_t edt_calls = 0, edt_cells = 0;
 };
 

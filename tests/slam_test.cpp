@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "sw/edt.h"
 #include "sw/museum.h"
 #include "sw/slam.h"
 
@@ -49,6 +50,37 @@ TEST(Slam, EdtFormsGiveTheSameTrajectory) {
     EXPECT_EQ(exact[i].x, bounded[i].x);
     EXPECT_EQ(exact[i].theta, bounded[i].theta);
   }
+}
+
+// The profile's fine-grid share of the EDT is the bounded EDT's count on exactly the grids
+// of half the pixel size, and the rest is the coarse grids'.
+TEST(Slam, ProfileSplitsTheEdtByGrid) {
+  sw::MuseumParams mp;
+  mp.scans = 12;
+  mp.hall = 12;
+  const auto museum = sw::synthetic_museum(mp);
+  sw::SlamParams p;
+  p.edt = sw::EdtKind::bounded;
+  sw::Slam slam(museum.log.geometry, p);
+  sw::OpMix fine, coarse;
+  int fine_grids = 0, coarse_grids = 0;
+  slam.on_grid([&](const sw::BinaryGrid& g, double pixel) {
+    sw::OpCounter ops;
+    sw::edt_bounded(g, int32_t(p.max_dist), &ops);
+    if (pixel < p.pixel) {
+      fine += ops.ops;
+      ++fine_grids;
+    } else {
+      coarse += ops.ops;
+      ++coarse_grids;
+    }
+  });
+  for (const auto& s : museum.log.scans) slam.step(s);
+  ASSERT_GT(fine_grids, 0);
+  EXPECT_EQ(fine_grids, coarse_grids);
+  EXPECT_TRUE(slam.profile().edt_fine == fine);
+  EXPECT_TRUE(slam.profile().edt - slam.profile().edt_fine == coarse);
+  EXPECT_FALSE(fine == coarse);
 }
 
 // The real Intel Research Lab log (sparse: about a metre between scans). Its first stretch
