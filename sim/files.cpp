@@ -7,6 +7,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "sw/pointcloud.h"
+
 namespace sim {
 namespace fs = std::filesystem;
 
@@ -37,10 +41,35 @@ std::string read_file(const fs::path& path) {
   return s.str();
 }
 
+void check_output_dir(const std::string& dir) {
+  std::error_code ec;
+  const auto st = fs::status(dir, ec);
+  if (!fs::exists(st)) {
+    // It will be created: its nearest existing ancestor must be a directory we can write.
+    fs::path up = fs::absolute(dir).parent_path();
+    while (!fs::exists(up, ec) && up.has_parent_path() && up != up.parent_path()) up = up.parent_path();
+    if (!fs::is_directory(up, ec) || ::access(up.c_str(), W_OK) != 0)
+      throw sw::InputError(fmt::format("--out {}: cannot create it: {} is not a writable directory", dir, up.string()));
+    return;
+  }
+  if (!fs::is_directory(st)) throw sw::InputError(fmt::format("--out {}: exists and is not a directory", dir));
+  // The output replaces the directory as a whole: never one that holds someone's files.
+  if (fs::is_empty(dir, ec) || fs::exists(fs::path(dir) / "summary.json") || fs::exists(fs::path(dir) / "figures.json"))
+    return;
+  throw sw::InputError(fmt::format(
+      "--out {}: a directory cosim did not write (no summary.json or figures.json in it); it would be replaced, "
+      "so name another or empty it", dir));
+}
+
 StagedDir::StagedDir(const std::string& dir) : final_(dir) {
+  check_output_dir(dir);
   tmp_ = fs::path(dir).string() + ".tmp-" + std::to_string(::getpid());
-  fs::remove_all(tmp_);
-  fs::create_directories(tmp_);
+  try {
+    fs::remove_all(tmp_);
+    fs::create_directories(tmp_);
+  } catch (const fs::filesystem_error& e) {
+    throw sw::InputError(fmt::format("--out {}: cannot create it: {}", dir, e.code().message()));
+  }
 }
 
 StagedDir::~StagedDir() {

@@ -3,6 +3,7 @@
 //   cosim reproduce --out DIR [--paper cabanes2019]
 // Exit status: 0 success, 2 bad input, 3 simulation fault, 1 anything else.
 #include <stdlib.h>
+#include <charconv>
 #include <filesystem>
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include "sim/edge.h"
 #include "sim/lidar_server.h"
 #include "sim/experiment.h"
+#include "sim/files.h"
 #include "sim/report.h"
 #include "sim/sweep.h"
 #include "sw/accelerated.h"
@@ -28,7 +30,7 @@ int sc_main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string config, out, trace, paper = "cabanes2019";
   auto* run = app.add_subcommand("run", "run one experiment config");
-  run->add_option("config", config, "experiment YAML (configs/experiments/)")->required();
+  run->add_option("config", config, "experiment YAML (configs/experiments/)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", out, "output directory (summary.json, report.md, host.json)")->required();
   run->add_option("--trace", trace, "write the kernels' waves (FST, first 2M cycles) to FILE.KERNEL.fst");
   auto* rep = app.add_subcommand("reproduce", "reproduce a paper's published figures");
@@ -61,7 +63,7 @@ int sc_main(int argc, char** argv) {
   sweep_opts.resources.rtl_dir = std::string(COSIM_SOURCE_DIR) + "/rtl";
   sweep_opts.resources.cache_dir = std::string(COSIM_SOURCE_DIR) + "/results/resources";
   auto* swp = app.add_subcommand("sweep", "run a design-space sweep: every point a full run, cached, resumable");
-  swp->add_option("sweep", sweep_file, "sweep YAML (configs/sweeps/)")->required();
+  swp->add_option("sweep", sweep_file, "sweep YAML (configs/sweeps/)")->required()->check(CLI::ExistingFile);
   swp->add_option("--out", out, "output directory (points.csv, points.jsonl, summary.md, plots/, cache/)")->required();
   swp->add_option("-j,--jobs", sweep_opts.jobs, "points run at once, each in its own process (default 1)")
       ->check(CLI::Range(1, 256));
@@ -70,7 +72,8 @@ int sc_main(int argc, char** argv) {
   std::vector<std::string> synth_params;
   auto* syn = app.add_subcommand("synth", "a kernel's LUT/FF/BRAM/DSP from yosys synth_xilinx (cached in results/resources)");
   syn->add_option("module", synth_module, "top module, rtl/MODULE.sv (og_kernel, pf_kernel, bs_kernel, edt_kernel)")->required();
-  syn->add_option("--family", synth_family, "xc7 (Zynq-7000) or xcup (Zynq UltraScale+, K26)");
+  syn->add_option("--family", synth_family, "xc7 (Zynq-7000) or xcup (Zynq UltraScale+, K26)")
+      ->check(CLI::IsMember({"xc7", "xcup"}));
   syn->add_option("--param", synth_params, "PARAM=VALUE, e.g. UNROLL=8 (repeatable)");
   try {
     app.parse(argc, argv);
@@ -83,13 +86,20 @@ int sc_main(int argc, char** argv) {
   opts.trace_path = trace;
   opts.progress = ::isatty(2);
   try {
+    if (*run || *rep) sim::check_output_dir(out);  // before the run, not after it
     if (*chk) return sim::check(check_opts);
     if (*syn) {
       sim::KernelBuild k{synth_module, {}};
       for (const std::string& p : synth_params) {
         const auto eq = p.find('=');
-        if (eq == std::string::npos) throw sw::InputError(fmt::format("--param {}: expected PARAM=VALUE", p));
-        k.params[p.substr(0, eq)] = std::stoi(p.substr(eq + 1));
+        int value = 0;
+        const char* last = p.c_str() + p.size();
+        const bool ok = eq != std::string::npos && eq > 0 && [&] {
+          const auto [end, ec] = std::from_chars(p.c_str() + eq + 1, last, value);
+          return ec == std::errc() && end == last && end != p.c_str() + eq + 1;
+        }();
+        if (!ok) throw sw::InputError(fmt::format("--param {}: expected PARAM=INTEGER", p));
+        k.params[p.substr(0, eq)] = value;
       }
       if (!std::filesystem::exists(sweep_opts.resources.rtl_dir + "/" + synth_module + ".sv"))
         throw sw::InputError(fmt::format("no RTL {}/{}.sv", sweep_opts.resources.rtl_dir, synth_module));

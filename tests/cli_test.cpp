@@ -105,6 +105,42 @@ TEST(Cli, BadArgumentsExitTwo) {
   EXPECT_EQ(cosim("--help >/dev/null"), 0);
 }
 
+// --out replaces a directory as a whole, so cosim refuses one it did not write, and a
+// file, before it simulates anything; both are left as they were.
+TEST(Cli, OutputThatIsNotCosimsIsRefusedAndKept) {
+  const auto cfg = small_config();
+  const fs::path base = fs::temp_directory_path() / "cosim-out-guard";
+  fs::remove_all(base);
+  fs::create_directories(base / "user");
+  std::ofstream(base / "user" / "notes.txt") << "mine";
+  std::ofstream(base / "file") << "mine too";
+  EXPECT_EQ(cosim("run " + cfg + " --out " + (base / "user").string()), 2);
+  EXPECT_NE(slurp(stderr_file()).find("a directory cosim did not write"), std::string::npos) << slurp(stderr_file());
+  EXPECT_EQ(cosim("reproduce --out " + (base / "file").string()), 2);
+  EXPECT_NE(slurp(stderr_file()).find("exists and is not a directory"), std::string::npos) << slurp(stderr_file());
+  EXPECT_EQ(cosim("run " + cfg + " --out " + (base / "file" / "below").string()), 2);
+  EXPECT_NE(slurp(stderr_file()).find("is not a writable directory"), std::string::npos) << slurp(stderr_file());
+  EXPECT_EQ(slurp(base / "user" / "notes.txt"), "mine");
+  EXPECT_EQ(slurp(base / "file"), "mine too");
+  // An earlier output is replaced.
+  ASSERT_EQ(cosim("run " + cfg + " --out " + (base / "run").string()), 0);
+  std::ofstream(base / "run" / "stale.txt") << "old";
+  ASSERT_EQ(cosim("run " + cfg + " --out " + (base / "run").string()), 0);
+  EXPECT_FALSE(fs::exists(base / "run" / "stale.txt"));
+  EXPECT_TRUE(fs::exists(base / "run" / "summary.json"));
+}
+
+TEST(Cli, BadPathsAndOptionsExitTwoWritingNothing) {
+  EXPECT_EQ(cosim("run " + fs::temp_directory_path().string() + " --out /tmp/cosim-never"), 2);
+  EXPECT_NE(slurp(stderr_file()).find("is actually a directory"), std::string::npos) << slurp(stderr_file());
+  const auto before = std::distance(fs::directory_iterator("results/resources"), fs::directory_iterator());
+  EXPECT_EQ(cosim("synth og_kernel --family xc9"), 2);
+  EXPECT_EQ(cosim("synth og_kernel --param UNROLL=eight"), 2);
+  EXPECT_NE(slurp(stderr_file()).find("--param UNROLL=eight: expected PARAM=INTEGER"), std::string::npos);
+  EXPECT_EQ(std::distance(fs::directory_iterator("results/resources"), fs::directory_iterator()), before);
+  EXPECT_FALSE(fs::exists("/tmp/cosim-never"));
+}
+
 namespace {
 // Table I at 20,000 points with its kernels' directives line replaced, under a name of
 // its own.
