@@ -38,20 +38,21 @@ int sc_main(int argc, char** argv) {
   rep->add_option("--paper", paper, "cabanes2019 (ZedBoard segmentation) or nus2024 (SLAM on the KV260)");
   sim::LidarServerOptions lidar;
   auto* srv = app.add_subcommand("lidar-server", "serve LIDAR scans over HTTP, as the NUS document's simulator does");
-  srv->add_option("--port", lidar.port, "TCP port (default 8080; 0 picks a free one)");
+  srv->add_option("--port", lidar.port, "TCP port (default 8080; 0 picks a free one)")->check(CLI::Range(0, 65535));
   srv->add_option("--bind", lidar.bind, "address to listen on (default 127.0.0.1)");
   srv->add_option("--dataset", lidar.dataset, "CSV (a scan a row) or CARMEN .log; default: the synthetic museum");
-  srv->add_option("--pace", lidar.pace_hz, "serve scan k no sooner than k / RATE s after start (the sensor's 10 Hz)");
+  srv->add_option("--pace", lidar.pace_hz, "serve scan k no sooner than k / RATE s after start (the sensor's 10 Hz)")
+      ->check(CLI::Range(0.0, 1e6));
   sim::EdgeServerOptions edge_opts;
   auto* edge_srv = app.add_subcommand("edge-server", "run the SLAM for scans POSTed to /scan?param=N, answer the pose");
-  edge_srv->add_option("--port", edge_opts.port, "TCP port (default 8081; 0 picks a free one)");
+  edge_srv->add_option("--port", edge_opts.port, "TCP port (default 8081; 0 picks a free one)")->check(CLI::Range(0, 65535));
   edge_srv->add_option("--bind", edge_opts.bind, "address to listen on (default 127.0.0.1)");
   sim::Esp32ClientOptions esp;
   auto* esp_cli = app.add_subcommand("esp32-client", "the ESP32's loop: scans from the LIDAR server to the edge, poses back");
   esp_cli->add_option("--lidar", esp.lidar, "LIDAR server URL");
   esp_cli->add_option("--edge", esp.edge, "edge server URL");
-  esp_cli->add_option("--first", esp.first, "first scan number (default 1)");
-  esp_cli->add_option("--scans", esp.scans, "how many scans (default 1000)");
+  esp_cli->add_option("--first", esp.first, "first scan number (default 1)")->check(CLI::Range(1, 1 << 30));
+  esp_cli->add_option("--scans", esp.scans, "how many scans (default 1000)")->check(CLI::Range(1, 1 << 30));
   sim::CheckOptions check_opts;
   check_opts.baselines_dir = std::string(COSIM_SOURCE_DIR) + "/results/baselines";
   auto* chk = app.add_subcommand("check", "regress kernel cycles (exact) and modelled times against results/baselines/");

@@ -103,6 +103,10 @@ TEST(Cli, BadArgumentsExitTwo) {
   EXPECT_EQ(cosim("run"), 2);
   EXPECT_EQ(cosim("reproduce --out /tmp/x --paper nosuch"), 2);
   EXPECT_EQ(cosim("--help >/dev/null"), 0);
+  // Out of range, refused before a server binds (99999 would wrap to another port).
+  EXPECT_EQ(cosim("lidar-server --port 99999"), 2);
+  EXPECT_EQ(cosim("edge-server --port -1"), 2);
+  EXPECT_EQ(cosim("esp32-client --scans 0"), 2);
 }
 
 // --out replaces a directory as a whole, so cosim refuses one it did not write, and a
