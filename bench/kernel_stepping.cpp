@@ -34,6 +34,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 extern "C" int sc_main(int argc, char** argv) {
+  // The thread ends the run with sc_stop; SystemC would report that as an Info line.
+  sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   sw::SceneParams sp;
   sp.points = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 205300;
   const auto cloud = sw::synthetic_scene(sp);
