@@ -12,12 +12,12 @@ namespace sim {
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 std::string read_file(const std::filesystem::path& path);
 
-// A sibling temporary directory, renamed onto `dir` by commit(); removed if never committed.
 // Refuses (sw::InputError) an output directory cosim must not replace: a path that is not
 // a directory, or a directory with files in it that holds no summary.json or figures.json
 // (so not an earlier output). Called before a run starts, and again by StagedDir.
 void check_output_dir(const std::string& dir);
 
+// A sibling temporary directory, renamed onto `dir` by commit(); removed if never committed.
 class StagedDir {
  public:
   explicit StagedDir(const std::string& dir);

@@ -207,17 +207,18 @@ void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
   // input also fits.
   const json& desk = r.summary["desktop"];
   const double fine = desk["edt_fine_grids_s"].get<double>(), coarse = ours_edt - fine;
+  const double fine_only = r.summary["accelerator"]["total_document_method_fine_only_s"].get<double>();
   md += fmt::format(
       "\nRead the other way, with euclidean_distance_transform2 as the fine grid's transform (the C port's FastMatch2 "
       "beside FastMatch suggests it, and so does the document's 400 x 400 input): our fine grids' EDT takes {:.2f} s "
-      "({:.2f} %, {:+.1f} % against the 89.98 %) and the coarse grids' {:.2f} s ({:+.1f} % against the 17.42 s). "
+      "({:.2f} %, {:+.1f} % against the {:.2f} %) and the coarse grids' {:.2f} s ({:+.1f} % against the {:.2f} s). "
       "Fine to coarse is {:.1f} to 1 in our SLAM, where the bounded window makes the cost follow the cells (a quarter "
       "as many on the coarse grid); in Figure 9 it is {:.1f} to 1. The document's method with only the fine grids "
-      "offloaded gives {:.1f} s against the 140 s ({:+.1f} %). Neither reading brings both figures within 15 %, and we "
+      "offloaded gives {:.1f} s against the {:.0f} s ({:+.1f} %). Neither reading brings both figures within 15 %, and we "
       "do not choose between them by which one fits.\n",
-      fine, 100 * fine / ours_total, (fine / ours_total / 0.8998 - 1) * 100, coarse, (coarse / doc_edt - 1) * 100,
-      fine / coarse, doc_edt2 / doc_edt, r.summary["accelerator"]["total_document_method_fine_only_s"].get<double>(),
-      (r.summary["accelerator"]["total_document_method_fine_only_s"].get<double>() / 140 - 1) * 100);
+      fine, 100 * fine / ours_total, (fine / ours_total / pub("p2.desktop.sw.edt2_share") - 1) * 100,
+      100 * pub("p2.desktop.sw.edt2_share"), coarse, (coarse / doc_edt - 1) * 100, doc_edt, fine / coarse, doc_edt2 / doc_edt,
+      fine_only, pub("p2.kria.hw.total_s"), (fine_only / pub("p2.kria.hw.total_s") - 1) * 100);
   md += "\nCalibrated parameters (fitted to the figure named, and only to it):\n\n";
   for (const auto& c : r.summary["calibrated_parameters"])
     md += fmt::format("- {}: `{}` = {} fitted to `{}`: {}\n", c["platform"].get<std::string>(), c["parameter"].get<std::string>(),
