@@ -11,7 +11,8 @@
 namespace hls {
 
 // Operator latencies in cycles for a Zynq-7000 (-1) at 100 MHz, as the HLS operator
-// library instantiates them with default allocation.
+// library instantiates them with default allocation. rtl/hls_latency.svh is the same
+// table for the RTL kernels.
 struct OperatorLatency {
   int fadd = 4;       // fadd / fsub
   int fmul = 3;

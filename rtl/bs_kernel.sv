@@ -3,13 +3,7 @@
 // and the earlier boxes overlapping it; every (x box, y box) pair goes out as
 // x, y, z, box id, and the number of pairs follows with TLAST.
 module bs_kernel #(
-  parameter int PIPELINE = 0,  // 1: the box loop under #pragma HLS PIPELINE (II 4)
-  parameter int L_FADD = 4,
-  parameter int L_FMUL = 3,
-  parameter int L_FDIV = 15,
-  parameter int L_FCMP = 1,
-  parameter int L_SITOFP = 5,
-  parameter int L_FPTOSI = 1  // the row-base multiply is S_ROW's one cycle (imul = 1)
+  parameter int PIPELINE = 0  // 1: the box loop under #pragma HLS PIPELINE (II 4)
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -23,6 +17,7 @@ module bs_kernel #(
   input  logic        m_axis_tready_i,
   output logic        idle_o
 );
+`include "hls_latency.svh"  // and imul = 1: the row-base multiply is S_ROW's one cycle
 `include "fp32.svh"
 
   localparam int L_M = L_FDIV + L_FPTOSI + L_SITOFP + L_FMUL + L_FADD;

@@ -7,17 +7,7 @@
 module pf_kernel #(
   parameter int GRID_LOG2 = 7,
   parameter int PIPELINE = 0,
-  parameter int FIXED = 0,  // 1: Q16.16
-  parameter int L_SDIV48 = 52,
-  parameter int L_IADD = 1,
-  parameter int L_IMUL_WIDE = 2,
-  parameter int L_ICMP = 1,
-  parameter int L_FADD = 4,
-  parameter int L_FMUL = 3,
-  parameter int L_FDIV = 15,
-  parameter int L_FCMP = 1,
-  parameter int L_SITOFP = 5,
-  parameter int L_FPTOSI = 1
+  parameter int FIXED = 0  // 1: Q16.16
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -35,6 +25,7 @@ module pf_kernel #(
   input  logic        m_axis_tready_i,
   output logic        idle_o
 );
+`include "hls_latency.svh"
 `include "fp32.svh"
 `include "cell_coord.svh"
 
