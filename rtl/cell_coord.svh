@@ -16,13 +16,7 @@ endfunction
 // The same cell in Q16.16 (hls/kernels.cpp Fixed16::coord): q = (v << 16) / extent, the
 // quotient kept to 32 bits as ap_fixed<32,16> keeps it; u = (q + 0.5) * grid; index =
 // u >> 16, valid when u >= 0 and the index is below the grid size. Takes the 48-bit
-// quotient from a multi-cycle divider (int_div_iter, fed cell_coord_fx_num and _den).
-function automatic logic [47:0] cell_coord_fx_num(input logic [31:0] v);
-  cell_coord_fx_num = {v, 16'b0};
-endfunction
-function automatic logic [47:0] cell_coord_fx_den(input logic [31:0] extent);
-  cell_coord_fx_den = 48'($signed(extent));
-endfunction
+// quotient from coord_div.
 function automatic logic [32:0] cell_coord_fx(input logic [47:0] quotient, input logic [31:0] grid);
   logic signed [47:0] i;
   logic signed [31:0] q;

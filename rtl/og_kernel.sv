@@ -91,11 +91,11 @@ module og_kernel #(
     active_fx = ($signed(mean) - ZW'($signed(zmin))) > ZW'($signed(thr));
   endfunction
 
-  // The sequential datapaths' dividers, multi-cycle (fp32_div_iter for float32,
-  // int_div_iter for Q16.16): x's and y's start in the point chain's first cycle; x's
-  // also divides the cell's height sum by its count, from the cell chain's second cycle
-  // (the two loops never overlap, and HLS binds one divider to operations in different
-  // states the same way). The pipelined build divides in fp_div, a quotient every cycle.
+  // The sequential datapaths' dividers (coord_div): x's and y's start in the point
+  // chain's first cycle; x's also divides the cell's height sum by its count, from the
+  // cell chain's second cycle (the two loops never overlap, and HLS binds one divider to
+  // operations in different states the same way). The pipelined build divides in fp_div,
+  // a quotient every cycle.
   logic [31:0] qx, qy;
   logic [47:0] iqx, iqy;
   wire point_start = (state_q == S_CHAIN) && (wait_q == 6'(L_CHAIN - 1));
@@ -103,29 +103,17 @@ module og_kernel #(
   // a register in the cell chain's first cycle, and the division starts in its second.
   wire cell_start = (state_q == S_CCALC) && (wait_q == 6'(FX ? L_CELL - 1 : L_CELL - 2));
   logic [31:0] count_f_q;
-  if (!PL && !FX) begin : g_div
-    fp32_div_iter #(.LATENCY(L_FDIV)) u_div_x (
-      .clk_i, .rst_ni, .start_i(point_start || cell_start),
-      .a_i(cell_start ? zsum_rd_q[31:0] : px_q),
-      .b_i(cell_start ? count_f_q : width_q),
-      .y_o(qx));
-    fp32_div_iter #(.LATENCY(L_FDIV)) u_div_y (
-      .clk_i, .rst_ni, .start_i(point_start), .a_i(py_q), .b_i(height_q), .y_o(qy));
-    assign {iqx, iqy} = '0;
-  end else if (!PL) begin : g_idiv
-    int_div_iter #(.WIDTH(48), .LATENCY(L_SDIV48)) u_div_x (
-      .clk_i, .rst_ni, .start_i(point_start || cell_start),
-      .num_i(cell_start ? 48'(zsum_rd_q) : cell_coord_fx_num(px_q)),
-      .den_i(cell_start ? 48'(zcnt_rd_q) : cell_coord_fx_den(width_q)),
-      .quo_o(iqx));
-    int_div_iter #(.WIDTH(48), .LATENCY(L_SDIV48)) u_div_y (
-      .clk_i, .rst_ni, .start_i(point_start), .num_i(cell_coord_fx_num(py_q)),
-      .den_i(cell_coord_fx_den(height_q)), .quo_o(iqy));
-    assign {qx, qy} = '0;
+  logic [47:0] quo_x, quo_y;
+  if (!PL) begin : g_div
+    coord_div #(.FIXED(FIXED)) u_div (
+      .clk_i, .rst_ni, .start_i(point_start), .x_i(px_q), .width_i(width_q), .y_i(py_q), .height_i(height_q),
+      .start_other_i(cell_start), .num_other_i(FX ? 48'(zsum_rd_q) : 48'(zsum_rd_q[31:0])),
+      .den_other_i(FX ? 48'(zcnt_rd_q) : 48'(count_f_q)), .quo_x_o(quo_x), .quo_y_o(quo_y));
   end else begin : g_no_div
-    assign {qx, qy} = '0;
-    assign {iqx, iqy} = '0;
+    assign {quo_x, quo_y} = '0;
   end
+  assign {qx, qy} = {quo_x[31:0], quo_y[31:0]};
+  assign {iqx, iqy} = {quo_x, quo_y};
 
   wire in_hs = s_axis_tvalid_i && s_axis_tready_o;
   wire out_hs = m_axis_tvalid_o && m_axis_tready_i;

@@ -43,10 +43,22 @@ std::string family_of_part(const std::string& part) {
   throw std::runtime_error(fmt::format("no yosys synth_xilinx family known for part {}", part));
 }
 
+namespace {
+// The top's cell counts in yosys's stat: module \TOP, or, when yosys re-derived it with
+// chparam's values after reading a submodule it instantiates, $paramod\TOP\PARAMS.
+const json& top_cells(const json& stat, const std::string& top) {
+  if (stat.contains("modules")) {
+    const json& modules = stat["modules"];
+    if (modules.contains("\\" + top)) return modules["\\" + top]["num_cells_by_type"];
+    for (auto it = modules.begin(); it != modules.end(); ++it)
+      if (it.key().rfind("$paramod\\" + top + "\\", 0) == 0) return it.value()["num_cells_by_type"];
+  }
+  throw std::runtime_error(fmt::format("yosys stat has no module {}", top));
+}
+}  // namespace
+
 Resources count_xilinx_cells(const json& stat, const std::string& top) {
-  if (!stat.contains("modules") || !stat["modules"].contains("\\" + top))
-    throw std::runtime_error(fmt::format("yosys stat has no module {}", top));
-  const json& cells = stat["modules"]["\\" + top]["num_cells_by_type"];
+  const json& cells = top_cells(stat, top);
   Resources r;
   for (auto it = cells.begin(); it != cells.end(); ++it) {
     const std::string t = it.key();
@@ -177,7 +189,7 @@ Resources kernel_resources(const KernelBuild& k, const std::string& family, cons
       const Resources r = count_xilinx_cells(s, k.module);
       entry = {{"module", k.module}, {"params", k.params}, {"family", family},
                {"tool", "yosys synth_xilinx (Debian yosys)"}, {"resources", r.to_json()},
-               {"cells", s["modules"]["\\" + k.module]["num_cells_by_type"]}};
+               {"cells", top_cells(s, k.module)}};
     } catch (...) {
       fs::remove(stat, ec);
       throw;

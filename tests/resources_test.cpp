@@ -23,6 +23,11 @@ TEST(Resources, CountsXilinxCells) {
   EXPECT_EQ(r.bram36, 2.5);
   EXPECT_EQ(r.dsp, 4);
   EXPECT_THROW(sim::count_xilinx_cells(stat, "other"), std::runtime_error);
+  // A top yosys re-derived with chparam's values keeps its parameters in its name.
+  const json derived = {{"modules", {{"$paramod\\k\\FIXED=1", {{"num_cells_by_type", {{"LUT3", 6}}}}},
+                                     {"$paramod\\kk\\FIXED=1", {{"num_cells_by_type", {{"LUT3", 9}}}}}}}};
+  EXPECT_EQ(sim::count_xilinx_cells(derived, "k").lut, 6);
+  EXPECT_THROW(sim::count_xilinx_cells(derived, "kk2"), std::runtime_error);
 }
 
 TEST(Resources, OverflowNamesTheResource) {
