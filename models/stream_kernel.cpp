@@ -143,6 +143,7 @@ class VerilatedKernel final : public StreamKernel {
     fst_ = std::make_unique<VerilatedFstC>();
     top_->trace(fst_.get(), 99);
     fst_->open(path.c_str());
+    if (!fst_->isOpen()) throw std::runtime_error("cannot write the waves " + path);
     trace_until_ = max_cycles;
   }
 

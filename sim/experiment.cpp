@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <systemc>
@@ -52,6 +53,18 @@ models::AxisFifoIpParams load_axis_fifo(Section s, double stream_clock_hz) {
   p.stream_clock_hz = stream_clock_hz;
   s.finish();
   return p;
+}
+
+std::string kernel_trace_file(const std::string& trace_path, const std::string& kernel) {
+  const fs::path t(trace_path);
+  return (t.parent_path() / (t.stem().string() + "." + kernel + t.extension().string())).string();
+}
+
+void check_trace_path(const std::string& trace_path) {
+  const fs::path dir = fs::absolute(trace_path).parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec) || ::access(dir.c_str(), W_OK) != 0)
+    throw sw::InputError(fmt::format("--trace {}: {} is not a writable directory", trace_path, dir.string()));
 }
 
 Platform load_platform(const std::string& file, const TreeSource* source) {
@@ -391,12 +404,8 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
   bus.add_upstream(files.pf_out, &pf_out);
   bus.add_downstream(files.bs_in, &bs_in_f);
   bus.add_upstream(files.bs_out, &bs_out);
-  if (!o.trace_path.empty()) {
-    fs::path t(o.trace_path);
-    for (auto* k : {og.get(), pf.get(), bs.get()})
-      k->trace_to((t.parent_path() / (t.stem().string() + "." + k->name() + t.extension().string())).string(),
-                  2000000);
-  }
+  if (!o.trace_path.empty())
+    for (auto* k : {og.get(), pf.get(), bs.get()}) k->trace_to(kernel_trace_file(o.trace_path, k->name()), kTraceCycles);
 
   HwOutcome hw;
   uint64_t sw_stage_ps[2] = {0, 0};

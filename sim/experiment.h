@@ -79,6 +79,13 @@ struct RunOptions {
   bool progress = false;        // progress lines on stderr
 };
 
+// Where `--trace FILE.fst` puts a kernel's waves: FILE.KERNEL.fst beside it. Each run
+// traces its Verilated kernels' first kTraceCycles cycles.
+std::string kernel_trace_file(const std::string& trace_path, const std::string& kernel);
+constexpr uint64_t kTraceCycles = 2000000;
+// Refuses (sw::InputError) a --trace path whose directory does not exist or is not writable.
+void check_trace_path(const std::string& trace_path);
+
 struct RunResult {
   nlohmann::json summary;  // deterministic
   nlohmann::json host;     // this machine's speed

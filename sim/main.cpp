@@ -32,7 +32,9 @@ int sc_main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "run one experiment config");
   run->add_option("config", config, "experiment YAML (configs/experiments/)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", out, "output directory (summary.json, report.md, host.json)")->required();
-  run->add_option("--trace", trace, "write the kernels' waves (FST, first 2M cycles) to FILE.KERNEL.fst");
+  run->add_option("--trace", trace,
+                  "write the Verilated kernels' waves (FST, first 2M cycles) to FILE.KERNEL.fst (a SLAM run: "
+                  "its co-simulated EDT offload)");
   auto* rep = app.add_subcommand("reproduce", "reproduce a paper's published figures");
   rep->add_option("--out", out, "output directory (figures.json, REPRODUCTION.md)")->required();
   rep->add_option("--paper", paper, "cabanes2019 (ZedBoard segmentation) or nus2024 (SLAM on the KV260)");
@@ -88,6 +90,7 @@ int sc_main(int argc, char** argv) {
   opts.progress = ::isatty(2);
   try {
     if (*run || *rep) sim::check_output_dir(out);  // before the run, not after it
+    if (!trace.empty()) sim::check_trace_path(trace);
     if (*chk) return sim::check(check_opts);
     if (*syn) {
       sim::KernelBuild k{synth_module, {}};
@@ -120,7 +123,7 @@ int sc_main(int argc, char** argv) {
     if (*esp_cli) return sim::run_esp32_client(esp);
     if (*run && sim::is_offload_experiment(config)) {
       const sim::OffloadExperiment e = sim::load_offload_experiment(config);
-      sim::write_offload_run(out, e);
+      sim::write_offload_run(out, e, trace);
     } else if (*run && sim::is_slam_experiment(config)) {
       const sim::SlamExperiment e = sim::load_slam_experiment(config);
       sim::write_slam_run(out, e, opts);

@@ -190,7 +190,8 @@ struct Attachment {
 // the PL clock domain (rtl) or the IP's transaction-level model (!rtl), and takes its
 // map back. The map must be the software's. exact: every register access waited on (no
 // deferred FIFO accesses, see models/ps_mmio.h), the reference for the fast path.
-json cosim_edt_offload(SlamExperiment e, const sw::BinaryGrid& g, bool rtl, bool exact = false) {
+json cosim_edt_offload(SlamExperiment e, const sw::BinaryGrid& g, bool rtl, bool exact = false,
+                       const std::string& trace_path = "") {
   e.kria.ps_mmio.defer_timeless = !exact;
   models::Memory mem(0x1000'0000, 16 * g.cells.size() + (1 << 20));
   models::AxisFifo to_ip("to_edt", 1024), from_ip("from_edt", rtl ? 1024 : g.cells.size() + 16);
@@ -202,6 +203,7 @@ json cosim_edt_offload(SlamExperiment e, const sw::BinaryGrid& g, bool rtl, bool
     pl = std::make_unique<models::PlDomain>("pl", e.kria.pl_clock_hz, 1000);
     kernel = models::make_kernel(hls::edt_build(e.directives));
     kernel->drop_tlast(!e.tlast_connected);
+    if (!trace_path.empty()) kernel->trace_to(kernel_trace_file(trace_path, kernel->name()), kTraceCycles);
     kernel->bind_input(0, &to_ip);
     kernel->bind_output(&from_ip);
     pl->add_kernel(kernel.get());
@@ -441,7 +443,7 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
   say("EDT offload, co-simulated");
   // The same offload with the IP's transaction-level model, which the all-scans run uses:
   // its time against the RTL's, with the attachment's back-pressure on the kernel.
-  const auto crops = in_children({[&] { return cosim_edt_offload(e, crop, true); },
+  const auto crops = in_children({[&] { return cosim_edt_offload(e, crop, true, false, o.trace_path); },
                                   [&] { return cosim_edt_offload(e, crop, false); },
                                   [&] { return cosim_edt_offload(e, crop, true, true); }});
   const json& offload = crops[0];

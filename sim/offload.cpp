@@ -114,7 +114,7 @@ struct Split {
 
 }  // namespace
 
-RunResult run_offload_experiment(const OffloadExperiment& e) {
+RunResult run_offload_experiment(const OffloadExperiment& e, const std::string& trace_path) {
   const Input input = make_input(e);
   const size_t in_words = input.words.size(), out_words = input.expected.size();
   // PG080: a received packet holds at most (C_RX_FIFO_DEPTH - 4) words in store-and-forward mode.
@@ -124,6 +124,7 @@ RunResult run_offload_experiment(const OffloadExperiment& e) {
   const Platform& p = e.platform;
   models::PlDomain pl("pl", p.pl_clock_hz, 1000);
   auto kernel = models::make_kernel(e.kernel);
+  if (!trace_path.empty()) kernel->trace_to(kernel_trace_file(trace_path, kernel->name()), kTraceCycles);
   models::AxisFifo to_kernel("to_kernel", 1024), from_kernel("from_kernel", 1024);
   kernel->bind_input(0, &to_kernel);
   kernel->bind_output(&from_kernel);

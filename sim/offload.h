@@ -44,6 +44,6 @@ struct OffloadExperiment {
 bool is_offload_experiment(const std::string& file, const TreeSource* source = nullptr);
 OffloadExperiment load_offload_experiment(const std::string& file, const TreeSource* source = nullptr);
 // Throws Infeasible for a transfer the integration cannot carry as configured.
-RunResult run_offload_experiment(const OffloadExperiment& e);
+RunResult run_offload_experiment(const OffloadExperiment& e, const std::string& trace_path = "");
 
 }  // namespace sim

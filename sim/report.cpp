@@ -74,8 +74,8 @@ void write_run(const std::string& dir, const Experiment& e, const RunResult& r) 
   d.commit();
 }
 
-void write_offload_run(const std::string& dir, const OffloadExperiment& e) {
-  const RunResult r{in_children({[&] { return run_offload_experiment(e).summary; }})[0], json::object()};
+void write_offload_run(const std::string& dir, const OffloadExperiment& e, const std::string& trace_path) {
+  const RunResult r{in_children({[&] { return run_offload_experiment(e, trace_path).summary; }})[0], json::object()};
   StagedDir d(dir);
   write_text(d.path() / "summary.json", r.summary.dump(2) + "\n");
   const json& f = r.summary["figures"];

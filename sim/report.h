@@ -19,7 +19,7 @@ void write_run(const std::string& dir, const Experiment& e, const RunResult& r);
 void write_slam_run(const std::string& dir, const SlamExperiment& e, const RunOptions& o);
 
 // Runs one offload (in a child process) into dir: summary.json, report.md.
-void write_offload_run(const std::string& dir, const OffloadExperiment& e);
+void write_offload_run(const std::string& dir, const OffloadExperiment& e, const std::string& trace_path = "");
 
 // Published figures the project compares against (configs/published/PAPER.yaml).
 struct Published {

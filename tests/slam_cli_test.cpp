@@ -28,16 +28,20 @@ std::string variant(const std::string& from, const std::string& to, const std::s
   std::ofstream(path) << s;
   return path;
 }
+// Each test's own file: ctest runs tests in parallel processes.
+fs::path stderr_file() {
+  return fs::temp_directory_path() /
+         (std::string("cosim-slam-stderr-") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt");
+}
 int cosim(const std::string& args) {
-  return WEXITSTATUS(std::system((std::string(COSIM_BINARY) + " " + args + " 2>" +
-                                  (fs::temp_directory_path() / "cosim-slam-stderr.txt").string()).c_str()));
+  return WEXITSTATUS(std::system((std::string(COSIM_BINARY) + " " + args + " 2>" + stderr_file().string()).c_str()));
 }
 }  // namespace
 
 TEST(SlamCli, RunIsDeterministicAndComplete) {
   const auto cfg = variant("", "", "slam-small");
   const fs::path a = fs::temp_directory_path() / "cosim-slam-a", b = fs::temp_directory_path() / "cosim-slam-b";
-  ASSERT_EQ(cosim("run " + cfg + " --out " + a.string()), 0) << slurp(fs::temp_directory_path() / "cosim-slam-stderr.txt");
+  ASSERT_EQ(cosim("run " + cfg + " --out " + a.string()), 0) << slurp(stderr_file());
   ASSERT_EQ(cosim("run " + cfg + " --out " + b.string()), 0);
   EXPECT_EQ(slurp(a / "summary.json"), slurp(b / "summary.json"));
   const auto s = nlohmann::json::parse(slurp(a / "summary.json"));
@@ -83,7 +87,7 @@ TEST(SlamCli, AxisFifoIntegrationPaysARegisterAccessAWord) {
   const fs::path d = fs::temp_directory_path() / "cosim-slam-dma", f = fs::temp_directory_path() / "cosim-slam-fifo";
   ASSERT_EQ(cosim("run " + variant("", "", "slam-dma") + " --out " + d.string()), 0);
   ASSERT_EQ(cosim("run " + variant("integration: axi_dma ", "integration: axis_fifo ", "slam-fifo") + " --out " + f.string()), 0)
-      << slurp(fs::temp_directory_path() / "cosim-slam-stderr.txt");
+      << slurp(stderr_file());
   const auto dma = nlohmann::json::parse(slurp(d / "summary.json")), fifo = nlohmann::json::parse(slurp(f / "summary.json"));
   EXPECT_EQ(fifo["accelerator"]["integration"], "axis_fifo");
   const auto& co = fifo["accelerator"]["cosim_offload"];
@@ -107,7 +111,7 @@ TEST(SlamCli, AxisFifoIntegrationPaysARegisterAccessAWord) {
     std::ofstream(cfg) << t;
   }
   EXPECT_EQ(cosim("run " + cfg + " --out " + (f.string() + "-sf")), 2);
-  const std::string err = slurp(fs::temp_directory_path() / "cosim-slam-stderr.txt");
+  const std::string err = slurp(stderr_file());
   EXPECT_TRUE(std::regex_search(err, std::regex(R"(\.test-slam-fifo-sf\.yaml:\d+:\d+: axis_fifo\.receive: )"))) << err;
 }
 
@@ -117,7 +121,7 @@ TEST(SlamCli, BadConfigIsRefusedWithItsPosition) {
   fs::remove_all(out);
   EXPECT_EQ(cosim("run " + cfg + " --out " + out.string()), 2);
   EXPECT_FALSE(fs::exists(out));
-  const std::string err = slurp(fs::temp_directory_path() / "cosim-slam-stderr.txt");
+  const std::string err = slurp(stderr_file());
   EXPECT_TRUE(std::regex_search(err, std::regex(R"(\.test-slam-bad\.yaml:\d+:\d+: slam\.max_dist: the EDT kernel is built for max_dist 10)")))
       << err;
 }
@@ -125,16 +129,38 @@ TEST(SlamCli, BadConfigIsRefusedWithItsPosition) {
 // The document's Figure 15 failure: the EDT IP's TLAST unconnected. The run must end with
 // exit status 3 and a diagnosis naming the S2MM channel and the missing TLAST, found in
 // simulated time.
+// With --trace, the EDT kernel's waves of the failing offload are left to look at.
 TEST(SlamCli, MissingTlastIsASimulationFaultNamingS2mm) {
   const auto cfg = variant("tlast: connected", "tlast: unconnected", "slam-no-tlast");
   const fs::path out = fs::temp_directory_path() / "cosim-slam-no-tlast";
+  const fs::path waves = fs::temp_directory_path() / "cosim-slam-no-tlast-waves";
   fs::remove_all(out);
-  EXPECT_EQ(cosim("run " + cfg + " --out " + out.string()), 3);
+  fs::remove_all(waves);
+  fs::create_directories(waves);
+  EXPECT_EQ(cosim("run " + cfg + " --out " + out.string() + " --trace " + (waves / "w.fst").string()), 3);
   EXPECT_FALSE(fs::exists(out));
-  const std::string err = slurp(fs::temp_directory_path() / "cosim-slam-stderr.txt");
+  const std::string err = slurp(stderr_file());
   EXPECT_NE(err.find("simulation fault at t="), std::string::npos) << err;
   EXPECT_NE(err.find("S2MM channel busy"), std::string::npos) << err;
   EXPECT_NE(err.find("no TLAST"), std::string::npos) << err;
+  const fs::path fst = waves / "w.edt.fst", vcd = waves / "w.vcd";
+  ASSERT_TRUE(fs::exists(fst));
+  ASSERT_EQ(std::system(("fst2vcd " + fst.string() + " > " + vcd.string() + " 2>/dev/null").c_str()), 0)
+      << "fst2vcd (Debian gtkwave) is needed: scripts/setup.sh installs it";
+  const std::string text = slurp(vcd);
+  EXPECT_NE(text.find("m_axis_tlast_o"), std::string::npos);
+  EXPECT_NE(text.find("m_axis_tvalid_o"), std::string::npos);
+}
+
+TEST(SlamCli, TraceIntoAMissingDirectoryExitsTwoWritingNothing) {
+  const auto cfg = variant("", "", "slam-bad-trace");
+  const fs::path out = fs::temp_directory_path() / "cosim-slam-bad-trace";
+  fs::remove_all(out);
+  EXPECT_EQ(cosim("run " + cfg + " --out " + out.string() + " --trace /nonexistent-cosim/w.fst"), 2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_NE(slurp(stderr_file()).find("--trace /nonexistent-cosim/w.fst: /nonexistent-cosim is not a writable directory"),
+            std::string::npos)
+      << slurp(stderr_file());
 }
 
 // Bad scan files: one line naming file and line, exit 2, nothing written.
@@ -150,6 +176,6 @@ TEST(SlamCli, BadScanFileExitsTwoNamingFileAndLine) {
   fs::remove_all(out);
   EXPECT_EQ(cosim("run " + cfg + " --out " + out.string()), 2);
   EXPECT_FALSE(fs::exists(out));
-  const std::string err = slurp(fs::temp_directory_path() / "cosim-slam-stderr.txt");
+  const std::string err = slurp(stderr_file());
   EXPECT_NE(err.find("cosim-bad-scans.csv:2: 2 ranges, expected 1079"), std::string::npos) << err;
 }
