@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -41,12 +42,28 @@ std::string read_file(const fs::path& path) {
   return s.str();
 }
 
+namespace {
+// The directory `--out DIR` names, absolute, without a trailing separator or dots: the
+// staged directory is its sibling, and the rename needs its real name.
+fs::path output_path(const std::string& dir) {
+  fs::path p = fs::absolute(dir).lexically_normal();
+  if (p.filename().empty() && p.has_parent_path()) p = p.parent_path();
+  return p;
+}
+}  // namespace
+
 void check_output_dir(const std::string& dir) {
   std::error_code ec;
-  const auto st = fs::status(dir, ec);
+  const fs::path out = output_path(dir);
+  // Replacing the current directory, or one it is in, would leave the shell in a removed one.
+  const fs::path cwd = fs::current_path();
+  const auto [o, c] = std::mismatch(out.begin(), out.end(), cwd.begin(), cwd.end());
+  if (o == out.end())
+    throw sw::InputError(fmt::format("--out {}: the current directory or one above it; name a directory below it", dir));
+  const auto st = fs::status(out, ec);
   if (!fs::exists(st)) {
     // It will be created: its nearest existing ancestor must be a directory we can write.
-    fs::path up = fs::absolute(dir).parent_path();
+    fs::path up = out.parent_path();
     while (!fs::exists(up, ec) && up.has_parent_path() && up != up.parent_path()) up = up.parent_path();
     if (!fs::is_directory(up, ec) || ::access(up.c_str(), W_OK) != 0)
       throw sw::InputError(fmt::format("--out {}: cannot create it: {} is not a writable directory", dir, up.string()));
@@ -54,16 +71,16 @@ void check_output_dir(const std::string& dir) {
   }
   if (!fs::is_directory(st)) throw sw::InputError(fmt::format("--out {}: exists and is not a directory", dir));
   // The output replaces the directory as a whole: never one that holds someone's files.
-  if (fs::is_empty(dir, ec) || fs::exists(fs::path(dir) / "summary.json") || fs::exists(fs::path(dir) / "figures.json"))
+  if (fs::is_empty(out, ec) || fs::exists(out / "summary.json") || fs::exists(out / "figures.json"))
     return;
   throw sw::InputError(fmt::format(
       "--out {}: a directory cosim did not write (no summary.json or figures.json in it); it would be replaced, "
       "so name another or empty it", dir));
 }
 
-StagedDir::StagedDir(const std::string& dir) : final_(dir) {
+StagedDir::StagedDir(const std::string& dir) : final_(output_path(dir)) {
   check_output_dir(dir);
-  tmp_ = fs::path(dir).string() + ".tmp-" + std::to_string(::getpid());
+  tmp_ = final_.string() + ".tmp-" + std::to_string(::getpid());
   try {
     fs::remove_all(tmp_);
     fs::create_directories(tmp_);

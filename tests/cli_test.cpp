@@ -126,10 +126,14 @@ TEST(Cli, OutputThatIsNotCosimsIsRefusedAndKept) {
   EXPECT_NE(slurp(stderr_file()).find("is not a writable directory"), std::string::npos) << slurp(stderr_file());
   EXPECT_EQ(slurp(base / "user" / "notes.txt"), "mine");
   EXPECT_EQ(slurp(base / "file"), "mine too");
-  // An earlier output is replaced.
+  // Nor the current directory (this test's is the source tree), or one above it.
+  EXPECT_EQ(cosim("run " + cfg + " --out ."), 2);
+  EXPECT_NE(slurp(stderr_file()).find("--out .: the current directory or one above it"), std::string::npos);
+  EXPECT_EQ(cosim("run " + cfg + " --out .."), 2);
+  // An earlier output is replaced, named with a trailing separator or not.
   ASSERT_EQ(cosim("run " + cfg + " --out " + (base / "run").string()), 0);
   std::ofstream(base / "run" / "stale.txt") << "old";
-  ASSERT_EQ(cosim("run " + cfg + " --out " + (base / "run").string()), 0);
+  ASSERT_EQ(cosim("run " + cfg + " --out " + (base / "run").string() + "/"), 0);
   EXPECT_FALSE(fs::exists(base / "run" / "stale.txt"));
   EXPECT_TRUE(fs::exists(base / "run" / "summary.json"));
 }
