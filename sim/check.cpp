@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "sim/config.h"
 #include "sim/experiment.h"
+#include "sim/files.h"
 #include "sim/nus2024.h"
 
 namespace sim {
@@ -109,7 +111,7 @@ int check(const CheckOptions& o) {
   for (const auto& r : rows) failures += r.status.rfind("CHANGED", 0) == 0;
   fmt::print("{} compared, {} changed\n", rows.size(), failures);
   if (!o.junit_path.empty()) {
-    std::ofstream x(o.junit_path);
+    std::ostringstream x;
     x << fmt::format("<?xml version=\"1.0\"?>\n<testsuite name=\"cosim check\" tests=\"{}\" failures=\"{}\">\n",
                      rows.size(), failures);
     for (const auto& r : rows) {
@@ -119,6 +121,7 @@ int check(const CheckOptions& o) {
       x << "</testcase>\n";
     }
     x << "</testsuite>\n";
+    write_file_atomic(o.junit_path, x.str());
   }
   return differs ? 1 : 0;
 }

@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <regex>
 #include <stdexcept>
 #include <thread>
 
 #include <fmt/format.h>
 #include <httplib.h>
 
+#include "sw/pointcloud.h"
 #include "sw/slam.h"
 
 namespace sim {
@@ -114,6 +116,13 @@ int run_edge_server(const EdgeServerOptions& o) {
 }
 
 int run_esp32_client(const Esp32ClientOptions& o) {
+  // httplib would take any text as a host name; a typo should not look like a dead server.
+  for (const auto& [option, url] : {std::pair<const char*, std::string>{"--lidar", o.lidar}, {"--edge", o.edge}}) {
+    static const std::regex http(R"(http://[A-Za-z0-9.\-]+(:([0-9]{1,5}))?/?)");
+    std::smatch m;
+    if (!std::regex_match(url, m, http) || (m[2].matched && std::stoi(m[2].str()) > 65535))
+      throw sw::InputError(fmt::format("{} {}: not an http://HOST[:PORT] address", option, url));
+  }
   httplib::Client lidar(o.lidar), edge(o.edge);
   for (auto* c : {&lidar, &edge}) {
     c->set_connection_timeout(1, 0);

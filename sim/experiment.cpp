@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <unistd.h>
 
 #include <fmt/format.h>
 #include <systemc>
@@ -58,13 +57,6 @@ models::AxisFifoIpParams load_axis_fifo(Section s, double stream_clock_hz) {
 std::string kernel_trace_file(const std::string& trace_path, const std::string& kernel) {
   const fs::path t(trace_path);
   return (t.parent_path() / (t.stem().string() + "." + kernel + t.extension().string())).string();
-}
-
-void check_trace_path(const std::string& trace_path) {
-  const fs::path dir = fs::absolute(trace_path).parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec) || ::access(dir.c_str(), W_OK) != 0)
-    throw sw::InputError(fmt::format("--trace {}: {} is not a writable directory", trace_path, dir.string()));
 }
 
 Platform load_platform(const std::string& file, const TreeSource* source) {

@@ -83,8 +83,6 @@ struct RunOptions {
 // traces its Verilated kernels' first kTraceCycles cycles.
 std::string kernel_trace_file(const std::string& trace_path, const std::string& kernel);
 constexpr uint64_t kTraceCycles = 2000000;
-// Refuses (sw::InputError) a --trace path whose directory does not exist or is not writable.
-void check_trace_path(const std::string& trace_path);
 
 struct RunResult {
   nlohmann::json summary;  // deterministic

@@ -42,6 +42,29 @@ std::string read_file(const fs::path& path) {
   return s.str();
 }
 
+void check_writable_dir(const std::string& option, const std::string& dir) {
+  std::error_code ec;
+  const fs::path p = fs::absolute(dir).lexically_normal();
+  const auto st = fs::status(p, ec);
+  if (fs::exists(st)) {
+    if (!fs::is_directory(st)) throw sw::InputError(fmt::format("{} {}: exists and is not a directory", option, dir));
+    if (::access(p.c_str(), W_OK) != 0) throw sw::InputError(fmt::format("{} {}: not writable", option, dir));
+    return;
+  }
+  // It will be created: its nearest existing ancestor must be a directory we can write.
+  fs::path up = p.parent_path();
+  while (!fs::exists(up, ec) && up.has_parent_path() && up != up.parent_path()) up = up.parent_path();
+  if (!fs::is_directory(up, ec) || ::access(up.c_str(), W_OK) != 0)
+    throw sw::InputError(fmt::format("{} {}: cannot create it: {} is not a writable directory", option, dir, up.string()));
+}
+
+void check_writable_file(const std::string& option, const std::string& file) {
+  const fs::path dir = fs::absolute(file).parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec) || ::access(dir.c_str(), W_OK) != 0)
+    throw sw::InputError(fmt::format("{} {}: {} is not a writable directory", option, file, dir.string()));
+}
+
 namespace {
 // The directory `--out DIR` names, absolute, without a trailing separator or dots: the
 // staged directory is its sibling, and the rename needs its real name.
@@ -60,16 +83,8 @@ void check_output_dir(const std::string& dir) {
   const auto [o, c] = std::mismatch(out.begin(), out.end(), cwd.begin(), cwd.end());
   if (o == out.end())
     throw sw::InputError(fmt::format("--out {}: the current directory or one above it; name a directory below it", dir));
-  const auto st = fs::status(out, ec);
-  if (!fs::exists(st)) {
-    // It will be created: its nearest existing ancestor must be a directory we can write.
-    fs::path up = out.parent_path();
-    while (!fs::exists(up, ec) && up.has_parent_path() && up != up.parent_path()) up = up.parent_path();
-    if (!fs::is_directory(up, ec) || ::access(up.c_str(), W_OK) != 0)
-      throw sw::InputError(fmt::format("--out {}: cannot create it: {} is not a writable directory", dir, up.string()));
-    return;
-  }
-  if (!fs::is_directory(st)) throw sw::InputError(fmt::format("--out {}: exists and is not a directory", dir));
+  check_writable_dir("--out", dir);
+  if (!fs::exists(out, ec)) return;
   // The output replaces the directory as a whole: never one that holds someone's files.
   if (fs::is_empty(out, ec) || fs::exists(out / "summary.json") || fs::exists(out / "figures.json"))
     return;

@@ -107,6 +107,14 @@ TEST(Cli, BadArgumentsExitTwo) {
   EXPECT_EQ(cosim("lidar-server --port 99999"), 2);
   EXPECT_EQ(cosim("edge-server --port -1"), 2);
   EXPECT_EQ(cosim("esp32-client --scans 0"), 2);
+  EXPECT_EQ(cosim("esp32-client --lidar lidar.local --scans 1"), 2);  // no scheme: not a dead server
+  EXPECT_NE(slurp(stderr_file()).find("--lidar lidar.local: not an http://HOST[:PORT] address"), std::string::npos);
+  // Destinations that cannot be written, refused before any work.
+  EXPECT_EQ(cosim("check --junit /nonexistent-cosim/check.xml"), 2);
+  const fs::path file = fs::temp_directory_path() / "cosim-a-file";
+  std::ofstream(file) << "x";
+  EXPECT_EQ(cosim("sweep configs/sweeps/pl_clock.yaml --out " + (file / "sweep").string()), 2);
+  EXPECT_NE(slurp(stderr_file()).find("is not a writable directory"), std::string::npos);
 }
 
 // --out replaces a directory as a whole, so cosim refuses one it did not write, and a
