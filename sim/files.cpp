@@ -85,6 +85,9 @@ void check_output_dir(const std::string& dir) {
     throw sw::InputError(fmt::format("--out {}: the current directory or one above it; name a directory below it", dir));
   check_writable_dir("--out", dir);
   if (!fs::exists(out, ec)) return;
+  // The staged directory is made beside it and renamed onto it.
+  if (::access(out.parent_path().c_str(), W_OK) != 0)
+    throw sw::InputError(fmt::format("--out {}: {} is not writable", dir, out.parent_path().string()));
   // The output replaces the directory as a whole: never one that holds someone's files.
   if (fs::is_empty(out, ec) || fs::exists(out / "summary.json") || fs::exists(out / "figures.json"))
     return;
