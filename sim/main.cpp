@@ -90,7 +90,11 @@ int sc_main(int argc, char** argv) {
   opts.progress = ::isatty(2);
   try {
     if (*run || *rep) sim::check_output_dir(out);  // before the run, not after it
-    if (!trace.empty()) sim::check_writable_file("--trace", trace);
+    if (!trace.empty()) {  // its directory is made as --out's is
+      const auto dir = std::filesystem::absolute(trace).parent_path();
+      sim::check_writable_dir("--trace", dir.string());
+      std::filesystem::create_directories(dir);
+    }
     if (*swp) sim::check_writable_dir("--out", out);
     if (*chk && !check_opts.junit_path.empty()) sim::check_writable_file("--junit", check_opts.junit_path);
     if (*chk) return sim::check(check_opts);

@@ -61,8 +61,7 @@ TEST(Cli, RunIsDeterministicAndCorrect) {
 TEST(Cli, TraceWritesEachKernelsWaves) {
   const auto cfg = small_config();
   const fs::path dir = fs::temp_directory_path() / "cosim-trace";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  fs::remove_all(dir);  // made by the run, as --out is
   ASSERT_EQ(cosim("run " + cfg + " --out " + (dir / "run").string() + " --trace " + (dir / "waves.fst").string()), 0);
   for (const char* k : {"og", "pf", "bs"}) {
     const fs::path f = dir / (std::string("waves.") + k + ".fst");

@@ -152,14 +152,14 @@ TEST(SlamCli, MissingTlastIsASimulationFaultNamingS2mm) {
   EXPECT_NE(text.find("m_axis_tvalid_o"), std::string::npos);
 }
 
-TEST(SlamCli, TraceIntoAMissingDirectoryExitsTwoWritingNothing) {
+TEST(SlamCli, TraceBelowAFileExitsTwoWritingNothing) {
   const auto cfg = variant("", "", "slam-bad-trace");
-  const fs::path out = fs::temp_directory_path() / "cosim-slam-bad-trace";
+  const fs::path out = fs::temp_directory_path() / "cosim-slam-bad-trace", file = out.string() + ".file";
   fs::remove_all(out);
-  EXPECT_EQ(cosim("run " + cfg + " --out " + out.string() + " --trace /nonexistent-cosim/w.fst"), 2);
+  std::ofstream(file) << "x";
+  EXPECT_EQ(cosim("run " + cfg + " --out " + out.string() + " --trace " + (file / "w.fst").string()), 2);
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_NE(slurp(stderr_file()).find("--trace /nonexistent-cosim/w.fst: /nonexistent-cosim is not a writable directory"),
-            std::string::npos)
+  EXPECT_NE(slurp(stderr_file()).find("--trace " + file.string() + ": exists and is not a directory"), std::string::npos)
       << slurp(stderr_file());
 }
 
