@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -16,9 +17,16 @@ void check_finite(const std::string& path, size_t record, const Point& p) {
 }
 }  // namespace
 
-PointCloud read_kitti_bin(const std::string& path) {
-  std::ifstream f(path, std::ios::binary | std::ios::ate);
+std::ifstream open_input(const std::string& path, std::ios::openmode mode) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(fmt::format("{}: is a directory", path));
+  std::ifstream f(path, mode);
   if (!f) throw InputError(fmt::format("{}: cannot open", path));
+  return f;
+}
+
+PointCloud read_kitti_bin(const std::string& path) {
+  std::ifstream f = open_input(path, std::ios::binary | std::ios::ate);
   const auto size = static_cast<size_t>(f.tellg());
   if (size == 0) throw InputError(fmt::format("{}: empty point cloud", path));
   if (size % 16 != 0)
@@ -36,8 +44,7 @@ PointCloud read_kitti_bin(const std::string& path) {
 }
 
 PointCloud read_xyz_text(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw InputError(fmt::format("{}: cannot open", path));
+  std::ifstream f = open_input(path);
   PointCloud c;
   std::string line;
   size_t lineno = 0;

@@ -2,6 +2,7 @@
 // plain text/CSV x,y,z. Bad input raises InputError naming the file and the record.
 #pragma once
 #include <cstdint>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,6 +18,10 @@ class InputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// An input file opened for reading, or an InputError naming it ("cannot open", or "is a
+// directory", which an ifstream would open and read as empty).
+std::ifstream open_input(const std::string& path, std::ios::openmode mode = std::ios::in);
 
 PointCloud read_kitti_bin(const std::string& path);
 PointCloud read_xyz_text(const std::string& path);

@@ -23,8 +23,7 @@ float parse_range(const std::string& tok, const std::string& path, size_t line, 
 }  // namespace
 
 ScanLog read_scan_csv(const std::string& path, const LidarGeometry& geometry) {
-  std::ifstream f(path);
-  if (!f) throw InputError(fmt::format("{}: cannot open", path));
+  std::ifstream f = open_input(path);
   ScanLog log;
   log.geometry = geometry;
   std::string text;
@@ -51,8 +50,7 @@ ScanLog read_scan_csv(const std::string& path, const LidarGeometry& geometry) {
 }
 
 ScanLog read_carmen(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw InputError(fmt::format("{}: cannot open", path));
+  std::ifstream f = open_input(path);
   ScanLog log;
   log.geometry = {180, -M_PI / 2, M_PI / 180, 0.0, 81.0};  // 81.83 m means "no return"
   std::string text;

@@ -64,6 +64,13 @@ TEST(PointCloud, EmptyAndNaN) {
             std::string::npos);
 }
 
+TEST(PointCloud, MissingFileAndDirectoryAreNamed) {
+  EXPECT_NE(error_of("/nonexistent-cosim.bin").find("/nonexistent-cosim.bin: cannot open"), std::string::npos);
+  const fs::path dir = fs::temp_directory_path() / "cosim-cloud-dir.csv";
+  fs::create_directories(dir);
+  EXPECT_NE(error_of(dir.string()).find(dir.string() + ": is a directory"), std::string::npos) << error_of(dir.string());
+}
+
 TEST(PointCloud, ReadsCsv) {
   const auto c = sw::read_cloud(tmpfile("ok.csv", "1,2,3\n-4.5 5 6\n").c_str());
   ASSERT_EQ(c.size(), 2u);

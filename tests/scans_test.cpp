@@ -47,6 +47,13 @@ TEST(Scans, ReadsCsvRows) {
   EXPECT_FLOAT_EQ(log.scans[1].ranges[1078], 60.0f);
 }
 
+TEST(Scans, ADirectoryIsNamedAsOne) {
+  const fs::path dir = fs::temp_directory_path() / "cosim-scans-dir.log";
+  fs::create_directories(dir);
+  EXPECT_NE(error_of([&] { sw::read_carmen(dir.string()); }).find(": is a directory"), std::string::npos);
+  EXPECT_NE(error_of([&] { sw::read_scan_csv(dir.string(), {}); }).find(": is a directory"), std::string::npos);
+}
+
 TEST(Scans, BadInputNamesFileAndLine) {
   EXPECT_NE(error_of([] { sw::read_scan_csv(tmpfile("short.csv", csv_row(1079) + csv_row(1000))); })
                 .find("short.csv:2: 1000 ranges, expected 1079"),
