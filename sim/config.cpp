@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -171,8 +172,15 @@ Section Section::section(const std::string& key) {
 }
 
 void Section::finish() const {
+  // yaml-cpp keeps a repeated key and reads the first, so the second would be ignored.
+  std::map<std::string, YAML::Node> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string k = it->first.Scalar();
+    if (const auto first = seen.find(k); first != seen.end()) {
+      const std::string what = fmt::format("given twice (first at line {})", first->second.Mark().line + 1);
+      throw ConfigError(fmt::format("{}: {}: {}", where(it->first), dotted(k), what), *file_, dotted(k), what);
+    }
+    seen.emplace(k, it->first);
     if (!asked_.count(k)) {
       const std::string what = fmt::format("unknown key (did you mean '{}'?)", closest(k, asked_));
       throw ConfigError(fmt::format("{}: {}: {}", where(it->first), dotted(k), what), *file_, dotted(k), what);

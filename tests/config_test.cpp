@@ -66,6 +66,13 @@ TEST(Config, OutOfRangeIsRefused) {
   EXPECT_NE(msg.find("segmentation.grid_width: 200 is out of range [1, 128]"), std::string::npos) << msg;
 }
 
+TEST(Config, ARepeatedKeyIsRefused) {
+  // yaml-cpp would read the first and drop the second without a word.
+  const auto msg = load_error(variant("  grid_width: 120", "  grid_width: 120\n  grid_width: 64"));
+  EXPECT_TRUE(std::regex_search(msg, std::regex(R"(yaml:(\d+):3: segmentation\.grid_width: given twice \(first at line \d+\))")))
+      << msg;
+}
+
 TEST(Config, CliExitsTwoAndWritesNothing) {
   const std::string bad = variant("  threshold_m: 0.5", "  threshold_m: -3");
   const fs::path out = fs::temp_directory_path() / "cosim-config-test-out";
