@@ -42,9 +42,19 @@ std::string read_file(const fs::path& path) {
   return s.str();
 }
 
+namespace {
+// The directory a path names, absolute, without a trailing separator or dots: --out's
+// staged directory is its sibling, and the rename needs its real name.
+fs::path output_path(const std::string& dir) {
+  fs::path p = fs::absolute(dir).lexically_normal();
+  if (p.filename().empty() && p.has_parent_path()) p = p.parent_path();
+  return p;
+}
+}  // namespace
+
 void check_writable_dir(const std::string& option, const std::string& dir) {
   std::error_code ec;
-  const fs::path p = fs::absolute(dir).lexically_normal();
+  const fs::path p = output_path(dir);
   const auto st = fs::status(p, ec);
   if (fs::exists(st)) {
     if (!fs::is_directory(st)) throw sw::InputError(fmt::format("{} {}: exists and is not a directory", option, dir));
@@ -58,22 +68,12 @@ void check_writable_dir(const std::string& option, const std::string& dir) {
     throw sw::InputError(fmt::format("{} {}: cannot create it: {} is not a writable directory", option, dir, up.string()));
 }
 
-void check_writable_file(const std::string& option, const std::string& file) {
+void make_file_dir(const std::string& option, const std::string& file) {
   const fs::path dir = fs::absolute(file).parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec) || ::access(dir.c_str(), W_OK) != 0)
-    throw sw::InputError(fmt::format("{} {}: {} is not a writable directory", option, file, dir.string()));
+  check_writable_dir(option, dir.string());
+  fs::create_directories(dir);
 }
 
-namespace {
-// The directory `--out DIR` names, absolute, without a trailing separator or dots: the
-// staged directory is its sibling, and the rename needs its real name.
-fs::path output_path(const std::string& dir) {
-  fs::path p = fs::absolute(dir).lexically_normal();
-  if (p.filename().empty() && p.has_parent_path()) p = p.parent_path();
-  return p;
-}
-}  // namespace
 
 void check_output_dir(const std::string& dir) {
   std::error_code ec;

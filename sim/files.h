@@ -12,11 +12,11 @@ namespace sim {
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 std::string read_file(const std::filesystem::path& path);
 
-// Refuse (sw::InputError), naming the option, a directory that cannot be created or
-// written into (a file, or below one), and a file whose directory does not exist or is
-// not writable.
+// Refuses (sw::InputError), naming the option, a directory that cannot be created or
+// written into (a file, or below one).
 void check_writable_dir(const std::string& option, const std::string& dir);
-void check_writable_file(const std::string& option, const std::string& file);
+// Makes the directory an output file goes into, as --out's is made; refused as above.
+void make_file_dir(const std::string& option, const std::string& file);
 
 // Refuses (sw::InputError) an output directory cosim must not replace: a path that is not
 // a directory, or a directory with files in it that holds no summary.json or figures.json

@@ -90,25 +90,19 @@ int sc_main(int argc, char** argv) {
   opts.progress = ::isatty(2);
   try {
     if (*run || *rep) sim::check_output_dir(out);  // before the run, not after it
-    if (!trace.empty()) {  // its directory is made as --out's is
-      const auto dir = std::filesystem::absolute(trace).parent_path();
-      sim::check_writable_dir("--trace", dir.string());
-      std::filesystem::create_directories(dir);
-    }
+    if (!trace.empty()) sim::make_file_dir("--trace", trace);
     if (*swp) sim::check_writable_dir("--out", out);
-    if (*chk && !check_opts.junit_path.empty()) sim::check_writable_file("--junit", check_opts.junit_path);
+    if (*chk && !check_opts.junit_path.empty()) sim::make_file_dir("--junit", check_opts.junit_path);
     if (*chk) return sim::check(check_opts);
     if (*syn) {
       sim::KernelBuild k{synth_module, {}};
       for (const std::string& p : synth_params) {
         const auto eq = p.find('=');
+        const std::string text = eq == std::string::npos ? "" : p.substr(eq + 1);
         int value = 0;
-        const char* last = p.c_str() + p.size();
-        const bool ok = eq != std::string::npos && eq > 0 && [&] {
-          const auto [end, ec] = std::from_chars(p.c_str() + eq + 1, last, value);
-          return ec == std::errc() && end == last && end != p.c_str() + eq + 1;
-        }();
-        if (!ok) throw sw::InputError(fmt::format("--param {}: expected PARAM=INTEGER", p));
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (eq == 0 || eq == std::string::npos || ec != std::errc() || end != text.data() + text.size())
+          throw sw::InputError(fmt::format("--param {}: expected PARAM=INTEGER", p));
         k.params[p.substr(0, eq)] = value;
       }
       if (!std::filesystem::exists(sweep_opts.resources.rtl_dir + "/" + synth_module + ".sv"))

@@ -159,10 +159,11 @@ json kernel_resource_figures() {
 
 void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
   const fs::path src = COSIM_SOURCE_DIR;
-  const auto published = load_published((src / "configs/published/nus2024.yaml").string());
+  const std::string published_file = "configs/published/nus2024.yaml";
+  const auto published = load_published((src / published_file).string());
   const SlamExperiment e = load_slam_experiment((src / "configs/experiments/nus2024.yaml").string());
   const std::set<std::string> calibrated =
-      calibrated_figures({&e.desktop, &e.kria, &e.esp32}, published, "configs/published/nus2024.yaml");
+      calibrated_figures({&e.desktop, &e.kria, &e.esp32}, published, published_file);
   StagedDir d(dir);
   const fs::path run = d.path() / "nus2024";
   fs::create_directories(run);
@@ -183,7 +184,7 @@ void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
   auto pub = [&](const std::string& id) {
     for (const auto& p : published)
       if (p.id == id) return p.value;
-    throw std::runtime_error("configs/published/nus2024.yaml has no " + id);
+    throw std::runtime_error(published_file + " has no " + id);
   };
   const json& f = r.summary["figures"];
   const double doc_total = pub("p2.desktop.sw.total_s"), doc_edt2 = pub("p2.desktop.sw.edt2_s"), doc_edt = pub("p2.desktop.sw.edt_s");
@@ -248,10 +249,11 @@ void reproduce(const std::string& paper, const std::string& dir, const RunOption
     throw ConfigError(fmt::format("--paper {}: no such paper (did you mean '{}'?)", paper,
                                   closest(paper, {"cabanes2019", "nus2024"})));
   const fs::path src = COSIM_SOURCE_DIR;
-  const auto published = load_published((src / "configs/published/cabanes2019.yaml").string());
+  const std::string published_file = "configs/published/cabanes2019.yaml";
+  const auto published = load_published((src / published_file).string());
   const Experiment e = load_experiment((src / "configs/experiments/cabanes2019.yaml").string());
   const std::set<std::string> calibrated =
-      calibrated_figures({&e.platform}, published, "configs/published/cabanes2019.yaml");
+      calibrated_figures({&e.platform}, published, published_file);
   // How much the figures owe to two readings of the paper the text leaves open: the
   // program's call granularity, and which points box slicing takes.
   struct Variant {

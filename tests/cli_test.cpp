@@ -109,9 +109,9 @@ TEST(Cli, BadArgumentsExitTwo) {
   EXPECT_EQ(cosim("esp32-client --lidar lidar.local --scans 1"), 2);  // no scheme: not a dead server
   EXPECT_NE(slurp(stderr_file()).find("--lidar lidar.local: not an http://HOST[:PORT] address"), std::string::npos);
   // Destinations that cannot be written, refused before any work.
-  EXPECT_EQ(cosim("check --junit /nonexistent-cosim/check.xml"), 2);
   const fs::path file = fs::temp_directory_path() / "cosim-a-file";
   std::ofstream(file) << "x";
+  EXPECT_EQ(cosim("check --junit " + (file / "check.xml").string()), 2);
   EXPECT_EQ(cosim("sweep configs/sweeps/pl_clock.yaml --out " + (file / "sweep").string()), 2);
   EXPECT_NE(slurp(stderr_file()).find("is not a writable directory"), std::string::npos);
 }
