@@ -99,8 +99,29 @@ std::vector<Published> load_published(const std::string& file) {
   for (auto it = figs.begin(); it != figs.end(); ++it) {
     const std::string id = it->first.Scalar();
     Section f = fs_.section(id);
-    out.push_back({id, f.text("unit"), f.text("source"), f.number("value", -1e300, 1e300)});
+    Published p{id, f.text("unit"), f.text("source"), f.number("value", -1e300, 1e300), {}};
+    if (f.has("derived_from")) {
+      const YAML::Node list = f.node()["derived_from"];
+      if (!list.IsSequence() || list.size() == 0) f.fail(list, "derived_from", "expected a list of figure ids");
+      for (const auto& n : list) {
+        if (!n.IsScalar()) f.fail(n, "derived_from", "expected a figure id");
+        p.derived_from.push_back(n.Scalar());
+      }
+    }
     f.finish();
+    out.push_back(std::move(p));
+  }
+  // Checked once all are read: a derivation may name a figure listed after it.
+  std::set<std::string> ids;
+  for (const auto& p : out) ids.insert(p.id);
+  for (const auto& p : out) {
+    Section f = fs_.section(p.id);
+    for (size_t i = 0; i < p.derived_from.size(); ++i) {
+      const std::string& from = p.derived_from[i];
+      if (from == p.id || !ids.count(from))
+        f.fail(f.node()["derived_from"][i], "derived_from",
+               fmt::format("'{}' is not another figure of this file (did you mean '{}'?)", from, closest(from, ids)));
+    }
   }
   fs_.finish();
   root.finish();
@@ -125,25 +146,38 @@ std::set<std::string> calibrated_figures(const std::vector<const Platform*>& pla
   return out;
 }
 
-namespace {
-
-// figures.json and the table of REPRODUCTION.md: each published figure the run computed,
-// beside it, with its error and whether a parameter was fitted to it.
 std::string figures_table(const std::vector<Published>& published, const json& f,
                           const std::set<std::string>& calibrated, json& figures) {
-  std::string md = "| figure | published | simulated | unit | error | basis | source |\n|---|---:|---:|---|---:|---|---|\n";
+  std::string md =
+      "| figure | published | simulated | unit | error | basis | derived from | source |\n|---|---:|---:|---|---:|---|---|---|\n";
+  size_t independent = 0, within = 0;
   for (const auto& p : published) {
     const std::string key = p.id.substr(3);  // "p1." / "p2."
     if (!f.contains(key)) continue;
     const double sim = f[key].get<double>();
     const double err = (sim / p.value - 1) * 100;
     const std::string basis = calibrated.count(p.id) ? "calibrated" : "predicted";
-    figures.push_back({{"id", p.id}, {"published", p.value}, {"simulated", sim}, {"unit", p.unit},
-                       {"error_pct", std::round(err * 100) / 100}, {"basis", basis}});
-    md += fmt::format("| {} | {} | {:.4g} | {} | {:+.1f} % | {} | {} |\n", p.id, p.value, sim, p.unit, err, basis, p.source);
+    json row = {{"id", p.id}, {"published", p.value}, {"simulated", sim}, {"unit", p.unit},
+                {"error_pct", std::round(err * 100) / 100}, {"basis", basis}, {"derived", p.derived()}};
+    std::string from;
+    if (p.derived()) {
+      row["derived_from"] = p.derived_from;
+      for (const auto& d : p.derived_from) from += (from.empty() ? "" : ", ") + d;
+    } else {
+      ++independent;
+      within += std::abs(err) <= 15;
+    }
+    figures.push_back(row);
+    md += fmt::format("| {} | {} | {:.4g} | {} | {:+.1f} % | {} | {} | {} |\n", p.id, p.value, sim, p.unit, err, basis,
+                      from.empty() ? "" : from, p.source);
   }
+  md += fmt::format("\n{} of the {} independent figures are within 15 %. A derived figure (the document computed it "
+                    "from the figures it names) is shown but not counted again: its error follows from theirs.\n",
+                    within, independent);
   return md;
 }
+
+namespace {
 
 // The three kernels' resources from yosys synth_xilinx (results/resources/), as figures
 // to set beside Table III; empty if this RTL has not been synthesised.

@@ -32,11 +32,6 @@ std::string describe(const Reading& r, size_t platform_buffers) {
 
 }  // namespace
 
-bool is_derived_figure(const std::string& id) {
-  // Table II's totals are its stages' sums; the speedups are ratios of its totals.
-  return id == "p1.sw.total_ms" || id == "p1.hw.total_ms" || id == "p1.speedup.total" || id == "p1.speedup.og_pf";
-}
-
 std::vector<ReadingScore> select_readings(const Experiment& base, const std::vector<Published>& published,
                                           const RunOptions& o) {
   const size_t platform_buffers = base.platform.xillybus.dma_buffer_bytes;
@@ -73,7 +68,7 @@ std::vector<ReadingScore> select_readings(const Experiment& base, const std::vec
     s.figures = answers[i]["figures"];
     for (const auto& p : published) {
       const std::string key = p.id.substr(3);
-      if (!s.figures.contains(key) || is_derived_figure(p.id)) continue;
+      if (!s.figures.contains(key) || p.derived()) continue;
       const double err = (s.figures[key].get<double>() / p.value - 1) * 100;
       ++s.independent;
       if (std::abs(err) <= 15) ++s.within;

@@ -28,8 +28,6 @@ struct ReadingScore {
   std::string largest_id;
 };
 
-// Table II's figures that are not sums or ratios of others: the stages' times.
-bool is_derived_figure(const std::string& id);
 
 // Runs every combination (in parallel processes) and scores each.
 std::vector<ReadingScore> select_readings(const Experiment& base, const std::vector<Published>& published,
