@@ -5,10 +5,20 @@
 
 #include <fmt/format.h>
 
+#include "sim/config.h"
+
 namespace sim {
 namespace fs = std::filesystem;
 
-const models::KernelEntry& kernel_entry(const std::string& variant) { return models::kernel_entry(variant); }
+const models::KernelEntry& kernel_entry(const std::string& variant) {
+  std::set<std::string> names;
+  for (const models::KernelEntry& k : models::registered_kernels()) {
+    if (k.variant == variant) return k;
+    names.insert(k.variant);
+  }
+  throw std::invalid_argument(fmt::format("no kernel named {} (did you mean {}?): a kernel is declared by a "
+                                          "kernels/NAME/kernel.yaml", variant, closest(variant, names)));
+}
 
 KernelDescriptor kernel_descriptor(const std::string& variant) {
   return load_kernel_descriptor(kernel_entry(variant).descriptor);

@@ -107,8 +107,8 @@ TEST(KernelRegistry, EveryDescriptorsVariantIsBuiltAndAnUnknownOneIsAnError) {
                         "fir", "fir64", "hls_scan", "hls_scan_none"})
     EXPECT_TRUE(variants.count(v)) << v;
   try {
-    models::make_kernel("fir65");
-    ADD_FAILURE() << "fir65 built";
+    sim::kernel_entry("fir65");
+    ADD_FAILURE() << "fir65 found";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("no kernel named fir65 (did you mean fir64?)"), std::string::npos) << e.what();
   }
