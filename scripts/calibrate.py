@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""Refits every declared calibration to its figure, in place, after a change of the models
+(a kernel's schedule, a mix table, a reading) moved the figures they were fitted to.
+
+Each platform parameter with `calibrated: FIGURE_ID` (configs/platforms/*.yaml) is solved
+so that its paper's experiment (p1: configs/experiments/cabanes2019.yaml, p2:
+nus2024.yaml) gives the published value (configs/published/PAPER.yaml). The figures are
+affine in their parameters (a time is a fixed part plus a part scaled by the parameter),
+so a secant step from the current value and one perturbed run lands on the fit; steps
+repeat until the fit, rounded to the four decimals the platforms give, is the value
+already there. The parameters of one
+experiment are solved together, one secant each (their figures hardly depend on each
+other's parameters; the repetition takes up what they do). Values are written with four
+decimals, the precision the platforms give them.
+
+  scripts/calibrate.py            refit all, print old -> new, rewrite the platform files
+  scripts/calibrate.py --check    only say which figures are off their fit (exit 1 if any)
+Needs ./build/cosim (scripts/build.sh)."""
+import json, os, re, subprocess, sys, tempfile
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+os.chdir(root)
+experiments = {"p1": "configs/experiments/cabanes2019.yaml", "p2": "configs/experiments/nus2024.yaml"}
+published_files = {"p1": "configs/published/cabanes2019.yaml", "p2": "configs/published/nus2024.yaml"}
+
+
+def published(paper):
+    out = {}
+    for line in open(published_files[paper]):
+        m = re.match(r"\s+(p[12]\.[a-z0-9_.]+):\s*\{value:\s*([-0-9.e]+)", line)
+        if m:
+            out[m.group(1)] = float(m.group(2))
+    return out
+
+
+def calibrations():
+    """(file, line index of the value, figure id, value) for each calibrated parameter."""
+    found = []
+    pdir = "configs/platforms"
+    for name in sorted(os.listdir(pdir)):
+        path = os.path.join(pdir, name)
+        lines = open(path).read().split("\n")
+        for i, line in enumerate(lines):
+            m = re.match(r"\s+calibrated:\s*(p[12]\.[a-z0-9_.]+)", line)
+            if not m:
+                continue
+            # The value is the calibrated key's sibling just above it.
+            for j in range(i - 1, max(i - 4, -1), -1):
+                v = re.match(r"(\s+value:\s*)([-0-9.e]+)(.*)", lines[j])
+                if v:
+                    found.append((path, j, m.group(1), float(v.group(2))))
+                    break
+            else:
+                sys.exit(f"calibrate: {path}:{i + 1}: no value: line above calibrated:")
+    return found
+
+
+def set_value(path, index, value):
+    lines = open(path).read().split("\n")
+    v = re.match(r"(\s+value:\s*)([-0-9.e]+)(.*)", lines[index])
+    lines[index] = f"{v.group(1)}{value:.4f}{v.group(3)}"
+    with open(path + ".tmp", "w") as f:
+        f.write("\n".join(lines))
+    os.replace(path + ".tmp", path)
+
+
+def run(paper):
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "run")
+        subprocess.run(["./build/cosim", "run", experiments[paper], "--out", out], check=True,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        return json.load(open(os.path.join(out, "summary.json")))["figures"]
+
+
+def main():
+    check = "--check" in sys.argv[1:]
+    cals = calibrations()
+    originals = {path: open(path).read() for path in {c[0] for c in cals}}
+    off = []
+    for paper in sorted({c[2][:2] for c in cals}):
+        mine = [c for c in cals if c[2][:2] == paper]
+        target = published(paper)
+        values = {c[2]: c[3] for c in mine}
+        old = dict(values)
+        for _ in range(6):
+            figs = run(paper)
+            # A secant per parameter: perturb all by 1 %, run once, solve each line.
+            for path, idx, fid, _ in mine:
+                set_value(path, idx, values[fid] * 1.01)
+            perturbed = run(paper)
+            step = {}
+            for path, idx, fid, _ in mine:
+                slope = (perturbed[fid[3:]] - figs[fid[3:]]) / (values[fid] * 0.01)
+                if slope == 0:
+                    sys.exit(f"calibrate: {fid} does not move with its parameter ({path})")
+                step[fid] = float(f"{values[fid] + (target[fid] - figs[fid[3:]]) / slope:.4f}")
+            # Settled when the fit, at the platforms' precision, is the value already there.
+            settled = all(step[fid] == values[fid] for fid in values)
+            if check or settled:
+                for path, idx, fid, _ in mine:
+                    set_value(path, idx, values[fid])
+                if check and not settled:
+                    off += [f"{fid}: {100 * (figs[fid[3:]] / target[fid] - 1):+.3f} %; its parameter would move "
+                            f"{values[fid]:.4f} -> {step[fid]:.4f}" for fid in values if step[fid] != values[fid]]
+                break
+            values = step
+            for path, idx, fid, _ in mine:
+                set_value(path, idx, values[fid])
+        else:
+            sys.exit(f"calibrate: {paper}'s calibrations did not settle")
+        if not check:
+            for path, idx, fid, _ in mine:
+                print(f"{path}: {fid}: {old[fid]:.4f} -> {values[fid]:.4f}")
+    if check:
+        for path, text in originals.items():
+            with open(path, "w") as f:
+                f.write(text)
+    for o in off:
+        print("calibrate:", o)
+    sys.exit(1 if off else 0)
+
+
+main()
