@@ -9,6 +9,7 @@
 
 #include "hls/edt.h"
 #include "sim/lidar_server.h"
+#include "sim/desktop_builds.h"
 #include "sim/images.h"
 #include "sim/plots.h"
 #include "sim/progress.h"
@@ -52,6 +53,7 @@ SlamExperiment load_slam_experiment(const std::string& file, const TreeSource* s
     e.kria = load_platform(path_of("kria"), source);
     e.esp32 = load_platform(path_of("esp32"), source);
     if (!e.esp32.has_wifi) p.fail(YAML::Node(), "esp32", "the ESP32 platform needs a wifi section");
+    e.desktop_other_mixes = load_other_mixes(p, "desktop_other_mixes", file);
     p.finish();
     if (!e.kria.has_axi_dma) root.fail(YAML::Node(), "platforms.kria", "the KV260 platform needs an axi_dma section");
   }
@@ -487,6 +489,7 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
                 {"exact_edt_s", exact}, {"total_with_exact_edt_s", total - f["euclidean_distance_transform2"].get<double>() + exact}};
   };
   const json desktop = profile_on(e.desktop), kria = profile_on(e.kria);
+  const json desktop_builds = desktop_build_readings(e.desktop, e.desktop_other_mixes, profile_on);
 
   // The EDT IP on the document's small C/RTL map: a random bitmap of the SLAM's own
   // occupancy density.
@@ -608,6 +611,7 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
       if (!q.calibrated.empty())
         calibrated.push_back({{"parameter", q.key}, {"platform", p->name}, {"value", q.value}, {"figure", q.calibrated}, {"note", q.note}});
   s["calibrated_parameters"] = calibrated;
+  if (!desktop_builds.empty()) s["desktop_builds"] = desktop_builds;
 
   const double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - host_start).count();
   say(fmt::format("done in {:.2f} s of host time", host_s));

@@ -30,6 +30,8 @@ struct SlamExperiment {
   hls::EdtDirectives directives;
   std::string integration = "axi_dma";  // or axis_fifo: the document's alternative (15.3.4.2)
   models::AxisFifoIpParams fifo;        // with axis_fifo
+  // The desktop's other builds' mix tables (sim/desktop_builds.h): an open reading.
+  std::vector<std::string> desktop_other_mixes;
 };
 
 // True if the YAML file declares `kind: slam`.

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "sim/desktop_builds.h"
 #include "sim/files.h"
 #include "sim/resources.h"
 #include "sim/selection.h"
@@ -256,6 +257,8 @@ void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
       fine, 100 * fine / ours_total, (fine / ours_total / pub("p2.desktop.sw.edt2_share") - 1) * 100,
       100 * pub("p2.desktop.sw.edt2_share"), coarse, (coarse / doc_edt - 1) * 100, doc_edt, fine / coarse, doc_edt2 / doc_edt,
       fine_only, pub("p2.kria.hw.total_s"), (fine_only / pub("p2.kria.hw.total_s") - 1) * 100);
+  md += desktop_build_section(e.desktop, r.summary["desktop"], r.summary.value("desktop_builds", json::array()),
+                              pub("p2.desktop.sw.total_s"));
   md += provenance_section({&e.desktop, &e.kria, &e.esp32}, {"edt.", "slam.", "dma.", "fifo.", "edt_offload.", "esp32."},
                            "configs/published/wave1/nus2024.figures.json", figures);
   md += "\nCalibrated parameters (fitted to the figure named, and only to it):\n\n";

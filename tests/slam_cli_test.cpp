@@ -235,3 +235,26 @@ TEST(SlamCli, BadScanFileExitsTwoNamingFileAndLine) {
   const std::string err = slurp(stderr_file());
   EXPECT_NE(err.find("cosim-bad-scans.csv:2: 2 ranges, expected 1079"), std::string::npos) << err;
 }
+
+// The desktop's build is an open reading: each other build's table is charged the same
+// counts at the same cpi_scale, so the unoptimised one costs more, and its EDT share is
+// its own; a table that does not exist is refused where it is named.
+TEST(SlamCli, OtherDesktopBuildsAreReportedBesideTheDefault) {
+  const auto cfg = variant("", "", "desktop-builds");
+  const fs::path out = fs::temp_directory_path() / "cosim-slam-builds";
+  ASSERT_EQ(cosim("run " + cfg + " --out " + out.string()), 0) << slurp(stderr_file());
+  const auto s = nlohmann::json::parse(slurp(out / "summary.json"));
+  ASSERT_EQ(s["desktop_builds"].size(), 1u);
+  const auto& o0 = s["desktop_builds"][0];
+  EXPECT_EQ(o0["mixes"], "x86_64-gcc12-O0");
+  EXPECT_GT(o0["total_s"].get<double>(), 2 * s["figures"]["desktop.sw.total_s"].get<double>());
+  EXPECT_NEAR(o0["edt2_share"].get<double>(), o0["edt2_s"].get<double>() / o0["total_s"].get<double>(), 1e-12);
+  EXPECT_NE(o0["edt2_share"].get<double>(), s["figures"]["desktop.sw.edt2_share"].get<double>());
+  EXPECT_TRUE(o0["compute_bound"].is_boolean());
+
+  const auto bad = variant("desktop_other_mixes: [x86_64-gcc12-O0]", "desktop_other_mixes: [x86_64-gcc12-O1]", "builds-bad");
+  EXPECT_EQ(cosim("run " + bad + " --out " + (fs::temp_directory_path() / "cosim-never").string()), 2);
+  EXPECT_TRUE(std::regex_search(slurp(stderr_file()),
+                                std::regex(R"(\.test-builds-bad\.yaml:\d+:\d+: platforms\.desktop_other_mixes: no mix table x86_64-gcc12-O1)")))
+      << slurp(stderr_file());
+}

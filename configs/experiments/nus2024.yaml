@@ -6,6 +6,9 @@ platforms:
   desktop: ../platforms/desktop.yaml
   kria: ../platforms/kv260.yaml
   esp32: ../platforms/esp32s3.yaml
+  # The document states no compiler flags (GCC with none compiles at -O0): the report sets
+  # each of these builds beside the desktop's own (sim/desktop_builds.h).
+  desktop_other_mixes: [x86_64-gcc12-O0]
 workload:
   scans: synthetic            # or a CSV (one scan a row) or a CARMEN .log
   count: 1000                 # the document profiles 1000 scans
