@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <fmt/format.h>
 
@@ -12,6 +13,14 @@ using sc_core::SC_PS;
 using sc_core::sc_time;
 
 AxiDma::AxiDma(sc_core::sc_module_name name, AxiDmaParams p, Memory& mem, AxisFifo& mm2s_out,
+               AxisFifo& s2mm_in, sc_core::sc_event& data_moved, sc_core::sc_event& more_data)
+    : AxiDma(name, p, &mem, mm2s_out, s2mm_in, data_moved, more_data) {}
+
+AxiDma::AxiDma(sc_core::sc_module_name name, AxiDmaParams p, AxisFifo& mm2s_out, AxisFifo& s2mm_in,
+               sc_core::sc_event& data_moved, sc_core::sc_event& more_data)
+    : AxiDma(name, p, nullptr, mm2s_out, s2mm_in, data_moved, more_data) {}
+
+AxiDma::AxiDma(sc_core::sc_module_name name, AxiDmaParams p, Memory* mem, AxisFifo& mm2s_out,
                AxisFifo& s2mm_in, sc_core::sc_event& data_moved, sc_core::sc_event& more_data)
     : sc_module(name), p_(p), mem_(mem), out_(mm2s_out), in_(s2mm_in), data_moved_(data_moved),
       more_data_(more_data) {
@@ -27,6 +36,26 @@ AxiDma::AxiDma(sc_core::sc_module_name name, AxiDmaParams p, Memory& mem, AxisFi
   regs_.on_write([this](uint32_t off, uint32_t old_v, uint32_t new_v) { on_write(off, old_v, new_v); });
   SC_THREAD(run_mm2s);
   SC_THREAD(run_s2mm);
+}
+
+uint32_t AxiDma::transport(Channel& c, tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t n, uint64_t& t_ps) {
+  tlm::tlm_generic_payload& gp = c.payload;
+  gp.set_command(cmd);
+  gp.set_address(addr);
+  gp.set_data_ptr(static_cast<unsigned char*>(data));
+  gp.set_data_length(n);
+  gp.set_streaming_width(n);
+  gp.set_byte_enable_ptr(nullptr);
+  gp.set_byte_enable_length(0);
+  gp.set_dmi_allowed(false);
+  gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  // Loosely timed: the delay is the beat's time ahead of the simulation's.
+  sc_time delay(double(t_ps > now_ps() ? t_ps - now_ps() : 0), SC_PS);
+  const sc_time before = delay;
+  memory_socket->b_transport(gp, delay);
+  t_ps += static_cast<uint64_t>((delay - before).value());
+  if (gp.is_response_ok()) return 0;
+  return gp.get_response_status() == tlm::TLM_ADDRESS_ERROR_RESPONSE ? DMA_DEC_ERR : DMA_SLV_ERR;
 }
 
 void AxiDma::define_channel(uint32_t base, uint32_t addr_reg) {
@@ -95,7 +124,7 @@ void AxiDma::run_mm2s() {
     sc_core::wait(mm2s_.start);
     const uint64_t addr = address(MM2S_SA);
     const uint32_t n = mm2s_.length;
-    const auto access = mem_.check(addr, n, false);
+    const auto access = mem_ ? mem_->check(addr, n, false) : Memory::Access::ok;
     if (access != Memory::Access::ok) {
       wait_until(now_ps() + setup_ps_);
       finish(mm2s_, access == Memory::Access::decode_error ? DMA_DEC_ERR : DMA_SLV_ERR);
@@ -103,6 +132,7 @@ void AxiDma::run_mm2s() {
     }
     uint64_t t = now_ps() + setup_ps_;
     const uint32_t bb = beat_bytes();
+    uint32_t error = 0;
     for (uint32_t off = 0; off < n; off += bb) {
       while (out_.full()) {
         ++blocked_;
@@ -112,14 +142,12 @@ void AxiDma::run_mm2s() {
       }
       const uint32_t k = std::min<uint32_t>(bb, n - off);
       Beat b;
-      if (bb <= 4) {
-        mem_.read(addr + off, &b.data, k);
-      } else {
-        uint32_t lanes[kMaxStreamBits / 32] = {};
-        mem_.read(addr + off, lanes, k);
-        b.data = lanes[0];
-        b.upper.assign(lanes + 1, lanes + bb / 4);
-      }
+      uint32_t lanes[kMaxStreamBits / 32];
+      std::memset(lanes, 0, (bb + 3) / 4 * 4);
+      if (mem_) mem_->read(addr + off, lanes, k);
+      else if ((error = transport(mm2s_, tlm::TLM_READ_COMMAND, addr + off, lanes, k, t)) != 0) break;
+      b.data = lanes[0];
+      if (bb > 4) b.upper.assign(lanes + 1, lanes + bb / 4);
       b.last = off + bb >= n;
       b.null_bytes = static_cast<uint16_t>(bb - k);
       b.visible_ps = t;
@@ -128,7 +156,7 @@ void AxiDma::run_mm2s() {
       data_moved_.notify(sc_core::SC_ZERO_TIME);
     }
     wait_until(t);
-    finish(mm2s_, 0);
+    finish(mm2s_, error);
   }
 }
 
@@ -152,17 +180,19 @@ void AxiDma::run_s2mm() {
         error = DMA_INT_ERR;  // the packet does not fit the buffer (see axi_dma.h)
         break;
       }
-      const auto access = mem_.check(addr + s2mm_.received, k, true);
-      if (access != Memory::Access::ok) {
-        error = access == Memory::Access::decode_error ? DMA_DEC_ERR : DMA_SLV_ERR;
-        break;
-      }
-      if (k <= 4) {
-        mem_.write(addr + s2mm_.received, &b.data, k);
-      } else {
-        uint32_t lanes[kMaxStreamBits / 32] = {};
+      uint32_t lanes[kMaxStreamBits / 32];
+      if (k <= 4) lanes[0] = b.data;
+      else
         for (int i = 0; i * 4 < int(k); ++i) lanes[i] = b.lane(i);
-        mem_.write(addr + s2mm_.received, lanes, k);
+      if (mem_) {
+        const auto access = mem_->check(addr + s2mm_.received, k, true);
+        if (access != Memory::Access::ok) {
+          error = access == Memory::Access::decode_error ? DMA_DEC_ERR : DMA_SLV_ERR;
+          break;
+        }
+        mem_->write(addr + s2mm_.received, lanes, k);
+      } else if ((error = transport(s2mm_, tlm::TLM_WRITE_COMMAND, addr + s2mm_.received, lanes, k, t)) != 0) {
+        break;
       }
       s2mm_.received += k;
       last = b.last;

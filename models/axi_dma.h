@@ -19,11 +19,22 @@
 //    silently written past.
 // The model has no scatter-gather, no keyhole and no cyclic mode. Its streams are
 // stream_width_bits wide (PG021's Stream Data Width: 8 to 1024 bits, a power of two).
+//
+// Its memory side is bound one of two ways, chosen by construction. Given a Memory, it
+// reads and writes it directly (the fast path). Given none, it issues each beat as a
+// TLM-2.0 b_transport on memory_socket, to whatever target is bound there (our DDR as
+// models/tlm_memory.h, or foreign SystemC IP such as an AXI bridge); the transfer's timing
+// is still this model's, plus any delay the target annotates. An error response halts the
+// channel: TLM_ADDRESS_ERROR_RESPONSE as DMADecErr, any other as DMASlvErr. Through TLM a
+// bad MM2S address is found at the beat that reaches it, as on the AXI bus; directly, the
+// whole buffer is checked before the first beat.
 #pragma once
 #include <cstdint>
 #include <string>
 
 #include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
 
 #include "models/axis_fifo.h"
 #include "models/memory.h"
@@ -61,6 +72,12 @@ class AxiDma : public sc_core::sc_module, public MmioDevice {
   // output full (the PL domain's progress, or the other channel's data_moved).
   AxiDma(sc_core::sc_module_name name, AxiDmaParams p, Memory& mem, AxisFifo& mm2s_out,
          AxisFifo& s2mm_in, sc_core::sc_event& data_moved, sc_core::sc_event& more_data);
+  // The same, its memory reached through memory_socket (bind it before the simulation starts).
+  AxiDma(sc_core::sc_module_name name, AxiDmaParams p, AxisFifo& mm2s_out, AxisFifo& s2mm_in,
+         sc_core::sc_event& data_moved, sc_core::sc_event& more_data);
+
+  // Bound only when constructed without a Memory.
+  tlm_utils::simple_initiator_socket_optional<AxiDma> memory_socket{"memory_socket"};
 
   uint32_t read(uint32_t offset) const { return regs_.read(offset); }
   void write(uint32_t offset, uint32_t value) { regs_.write(offset, value); }
@@ -85,12 +102,18 @@ class AxiDma : public sc_core::sc_module, public MmioDevice {
     uint64_t received = 0;       // S2MM: bytes of the current packet so far
     uint32_t length = 0;         // bytes requested
     sc_core::sc_event start;
+    tlm::tlm_generic_payload payload;  // its beats' transactions through memory_socket
   };
+  AxiDma(sc_core::sc_module_name name, AxiDmaParams p, Memory* mem, AxisFifo& mm2s_out, AxisFifo& s2mm_in,
+         sc_core::sc_event& data_moved, sc_core::sc_event& more_data);
   void define_channel(uint32_t base, uint32_t addr_reg);
   void on_write(uint32_t offset, uint32_t old_value, uint32_t new_value);
   void run_mm2s();
   void run_s2mm();
   void finish(Channel& c, uint32_t error_bits);
+  // One beat's memory access through memory_socket: 0, or the DMASR error bit of the
+  // response; the target's annotated delay is added to t_ps.
+  uint32_t transport(Channel& c, tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t n, uint64_t& t_ps);
   uint64_t address(uint32_t reg_lo) const;
   uint32_t beat_bytes() const { return uint32_t(p_.stream_width_bits) / 8; }
   uint32_t length_mask() const { return (1u << p_.length_bits) - 1; }
@@ -98,7 +121,7 @@ class AxiDma : public sc_core::sc_module, public MmioDevice {
   void wait_until(uint64_t t_ps);
 
   AxiDmaParams p_;
-  Memory& mem_;
+  Memory* mem_;  // null: memory_socket
   AxisFifo& out_;
   AxisFifo& in_;
   sc_core::sc_event& data_moved_;

@@ -17,6 +17,9 @@
 #include "models/pl_domain.h"
 #include "models/ps_mmio.h"
 #include "models/stream_kernel.h"
+#include "models/tlm_memory.h"
+#include "models/tlm_mmio_target.h"
+#include "models/tlm_register_port.h"
 #include "models/xillybus.h"
 #include "sw/axi_dma_driver.h"
 #include "sw/axis_fifo_driver.h"
@@ -46,12 +49,15 @@ OffloadExperiment load_offload_experiment(const std::string& file, const TreeSou
     try {
       d = kernel_descriptor(e.kernel);
     } catch (const std::invalid_argument& x) {
-      o.fail(YAML::Node(), "kernel", x.what());
+      o.refuse(YAML::Node(), "kernel", x.what());
     }
     if (d.inputs() != 1)
-      o.fail(YAML::Node(), "kernel", fmt::format("{} has {} input streams; the offload feeds one", e.kernel, d.inputs()));
+      o.refuse(YAML::Node(), "kernel", fmt::format("{} has {} input streams; the offload feeds one", e.kernel, d.inputs()));
     e.integration = o.choice("integration", {"xillybus", "axis_fifo", "axi_dma", "axi_dma_acp"});
     e.integration_at = o.where(o.node()["integration"]);
+    e.binding = o.choice("binding", {"direct", "tlm"}, "direct");
+    if (e.binding == "tlm" && e.integration == "xillybus")
+      o.refuse(YAML::Node(), "binding", "Xillybus is reached through device files here, not a memory-mapped bus: direct only");
     e.words = static_cast<uint64_t>(o.integer("words", 8, 1 << 24));
     e.seed = static_cast<uint64_t>(o.integer("seed", 0, INT64_MAX, 1));
     if (o.has("options")) {
@@ -118,7 +124,7 @@ Input make_input(const OffloadExperiment& e, const models::StreamKernel& k) {
   try {
     r.bytes = e.input_file.empty() ? entry.input(e.words, e.seed, call) : read_stream_file(e.input_file, call.in_width_bits);
   } catch (const models::InputTooLarge& x) {
-    throw Infeasible(x.what());
+    throw Infeasible(x.what(), {"offload.words", "offload.options", "offload.kernel"}, x.what());
   }
   r.expected = e.reference_file.empty() ? entry.golden(r.bytes, call) : read_stream_file(e.reference_file, call.out_width_bits);
   return r;
@@ -141,28 +147,35 @@ RunResult run_offload_experiment(const OffloadExperiment& e, const std::string& 
   const int in_bits = kernel->input_width_bits(0), out_bits = kernel->output_width_bits();
   // Each integration carries the widths its data sheet allows, and its stream is the
   // kernel's: a kernel of another width needs a width converter the block design lacks.
-  auto refuse = [&](const std::string& why) {
-    throw Infeasible(fmt::format("{}: offload.integration: {}", e.integration_at, why));
+  // The keys each refusal is about, for a sweep to name the axis that caused it.
+  auto refuse = [&](const std::string& why, std::vector<std::string> keys) {
+    keys.insert(keys.begin(), {"offload.kernel", "offload.integration"});
+    throw Infeasible(fmt::format("{}: offload.integration: {}", e.integration_at, why), keys, why);
   };
   if (in_bits != out_bits && e.integration != "axi_dma" && e.integration != "axi_dma_acp")
-    refuse(fmt::format("{}'s streams are {} and {} bits; {} carries one width", e.kernel, in_bits, out_bits, e.integration));
+    refuse(fmt::format("{}'s streams are {} and {} bits; {} carries one width", e.kernel, in_bits, out_bits, e.integration), {});
   if (e.integration == "axis_fifo" && in_bits != 32)
-    refuse(fmt::format("{} streams {} bits; the AXI4-Stream FIFO's AXI4-Lite data port is 32 (PG080)", e.kernel, in_bits));
+    refuse(fmt::format("{} streams {} bits; the AXI4-Stream FIFO's AXI4-Lite data port is 32 (PG080)", e.kernel, in_bits), {});
   if (e.integration == "xillybus" && in_bits != p.xillybus.stream_width_bits)
     refuse(fmt::format("{} streams {} bits; the platform's xillybus.stream_width_bits is {}", e.kernel, in_bits,
-                       p.xillybus.stream_width_bits));
+                       p.xillybus.stream_width_bits),
+           {"platform.xillybus.stream_width_bits"});
   if ((e.integration == "axi_dma" || e.integration == "axi_dma_acp") &&
       (in_bits != p.axi_dma.stream_width_bits || out_bits != p.axi_dma.stream_width_bits))
     refuse(fmt::format("{} streams {} bits in and {} out; the platform's axi_dma.stream_width_bits is {}", e.kernel, in_bits,
-                       out_bits, p.axi_dma.stream_width_bits));
+                       out_bits, p.axi_dma.stream_width_bits),
+           {"platform.axi_dma.stream_width_bits"});
   const Input input = make_input(e, *kernel);
   const size_t in_bytes = input.bytes.size(), out_bytes = input.expected.size();
   const size_t in_beat = size_t(in_bits) / 8, out_beat = size_t(out_bits) / 8;
   const size_t in_words = (in_bytes + in_beat - 1) / in_beat, out_words = (out_bytes + out_beat - 1) / out_beat;
   // PG080: a received packet holds at most (C_RX_FIFO_DEPTH - 4) words in store-and-forward mode.
-  if (e.integration == "axis_fifo" && !e.fifo.rx_cut_through && out_words + 4 > e.fifo.rx_depth_words)
-    throw Infeasible(fmt::format("the {}-word result does not fit the {}-word receive FIFO (store-and-forward)",
-                                 out_words, e.fifo.rx_depth_words));
+  if (e.integration == "axis_fifo" && !e.fifo.rx_cut_through && out_words + 4 > e.fifo.rx_depth_words) {
+    const std::string why = fmt::format("the {}-word result does not fit the {}-word receive FIFO (store-and-forward)",
+                                        out_words, e.fifo.rx_depth_words);
+    throw Infeasible(why, {"offload.words", "axis_fifo.rx_depth_words", "axis_fifo.receive", "offload.kernel",
+                           "offload.integration", "offload.options"}, why);
+  }
   if (!trace_path.empty()) kernel->trace_to(kernel_trace_file(trace_path, kernel->name()), kTraceCycles);
   models::AxisFifo to_kernel("to_kernel", 1024, in_bits), from_kernel("from_kernel", 1024, out_bits);
   kernel->bind_input(0, &to_kernel);
@@ -176,6 +189,9 @@ RunResult run_offload_experiment(const OffloadExperiment& e, const std::string& 
   std::unique_ptr<models::AxiDma> dma;
   std::unique_ptr<models::AxisFifoIp> fifo;
   std::unique_ptr<models::SimulatedPsMmio> ps;
+  std::unique_ptr<models::MemoryTarget> ddr;
+  std::unique_ptr<models::MmioTarget> registers;
+  std::unique_ptr<models::TlmRegisterPort> register_port;
   std::unique_ptr<models::SimulatedXillybus> bus;
   std::unique_ptr<models::FunctionThread> program;
   auto now = [] { return models::CpuClock::now_ps(); };
@@ -233,9 +249,20 @@ RunResult run_offload_experiment(const OffloadExperiment& e, const std::string& 
     if (e.integration == "axis_fifo") {
       fifo = std::make_unique<models::AxisFifoIp>("axis_fifo", e.fifo, to_kernel, from_kernel, pl.fifo_changed, pl.progress);
       device = fifo.get();
+    } else if (e.binding == "tlm") {
+      dma = std::make_unique<models::AxiDma>("axi_dma", dp, to_kernel, from_kernel, pl.fifo_changed, pl.progress);
+      ddr = std::make_unique<models::MemoryTarget>("ddr", *mem);
+      dma->memory_socket.bind(ddr->socket);
+      device = dma.get();
     } else {
       dma = std::make_unique<models::AxiDma>("axi_dma", dp, *mem, to_kernel, from_kernel, pl.fifo_changed, pl.progress);
       device = dma.get();
+    }
+    if (e.binding == "tlm") {
+      registers = std::make_unique<models::MmioTarget>("registers", *device);
+      register_port = std::make_unique<models::TlmRegisterPort>("register_port", device);
+      register_port->socket.bind(registers->socket);
+      device = register_port.get();
     }
     ps = std::make_unique<models::SimulatedPsMmio>(mp, clock, *device, *mem, mem->base());
     ps->watch_activity([&] { return pl.stepped_cycles(); });

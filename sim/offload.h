@@ -21,18 +21,14 @@
 
 namespace sim {
 
-// A point that cannot be built as configured (a transfer larger than a FIFO holds):
-// reported as infeasible, not as a failure.
-class Infeasible : public sw::InputError {
- public:
-  using sw::InputError::InputError;
-};
-
 struct OffloadExperiment {
   std::string name, file;
   Platform platform;
   std::string kernel = "edt";          // any declared kernel variant (kernels/*/kernel.yaml)
   std::string integration = "axi_dma";
+  // How the PS's register port and the DMA's memory side are bound: "direct" (C++ calls,
+  // the fast path) or "tlm" (TLM-2.0 sockets, models/tlm_*.h): the same simulated times.
+  std::string binding = "direct";
   uint64_t words = 4096;               // beats of the kernel's input the generator makes
   uint64_t seed = 1;
   std::map<std::string, int64_t> options;  // the kernel's input generator's (og: grid)

@@ -8,6 +8,7 @@ offload:
   kernel: edt                 # any declared kernel variant (`cosim kernels` lists them): og, edt, ...
   words: 4096                 # beats the input generator makes: og 6 + 3 a point, edt 2 + 1 a cell
   integration: axi_dma        # xillybus, axis_fifo, axi_dma, axi_dma_acp
+  # binding: direct          # or tlm: the PS's register port and the DMA's memory through TLM-2.0 sockets
   seed: 1
   options: {grid: 32}         # the kernel's input generator's: og answers grid^2 words
   # input: FILE               # the input from a file instead (.bin/.raw, .csv, .npy), beside this one
