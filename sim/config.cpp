@@ -133,6 +133,14 @@ void Section::fail(const YAML::Node& at, const std::string& key, const std::stri
   throw ConfigError(fmt::format("{}: {}: {}", where(n), dotted(key), what), *file_, dotted(key), what);
 }
 
+void Section::refuse(const YAML::Node& at, const std::string& key, const std::string& what) const {
+  try {
+    fail(at, key, what);
+  } catch (const ConfigError& e) {
+    throw Infeasible(e.what(), e.file, e.key, e.reason);
+  }
+}
+
 bool Section::has(const std::string& key) const {
   asked_.insert(key);
   return node_[key].IsDefined() && !node_[key].IsNull();

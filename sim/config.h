@@ -29,6 +29,21 @@ class ConfigError : public sw::InputError {
   std::string file, key, reason;
 };
 
+// A well-formed value the modelled hardware refuses: a width a core's data sheet does not
+// allow, a kernel no descriptor declares, a transfer larger than a FIFO holds. On its own
+// it is bad input like any ConfigError; in a sweep it is that point's outcome
+// (infeasible), where a malformed value refuses the whole sweep. Refused while loading, it
+// stands at a key of a file (file, key); found later, `keys` are the experiment's dotted
+// keys whose values it is about (offload.kernel, platform.axi_dma.stream_width_bits), so
+// a sweep can name the axis that caused it.
+class Infeasible : public ConfigError {
+ public:
+  using ConfigError::ConfigError;
+  Infeasible(const std::string& message, std::vector<std::string> keys_, std::string reason_)
+      : ConfigError(message, "", "", std::move(reason_)), keys(std::move(keys_)) {}
+  std::vector<std::string> keys;
+};
+
 // Where config trees come from: the file as written (nullptr), or, in a sweep, the file
 // with one point's values put in.
 using TreeSource = std::function<YAML::Node(const std::string& file)>;
@@ -76,6 +91,8 @@ class Section {
   const YAML::Node& node() const { return node_; }
   std::string where(const YAML::Node& n) const;
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& what) const;
+  // The same message, as Infeasible: the value is well-formed but the hardware refuses it.
+  [[noreturn]] void refuse(const YAML::Node& at, const std::string& key, const std::string& what) const;
 
  private:
   YAML::Node get(const std::string& key, bool required);

@@ -119,9 +119,10 @@ Platform load_platform(const std::string& file, const TreeSource* source) {
   if (root.has("xillybus")) {
     Section x = root.section("xillybus");
     p.has_xillybus = true;
-    p.xillybus.stream_width_bits = static_cast<int>(x.param("stream_width_bits", 8, 32).value);
+    // Any width the framework's streams have (8 to 1024 bits); the data sheet's are fewer.
+    p.xillybus.stream_width_bits = static_cast<int>(x.param("stream_width_bits", 8, 1024).value);
     if (p.xillybus.stream_width_bits != 8 && p.xillybus.stream_width_bits != 16 && p.xillybus.stream_width_bits != 32)
-      x.fail(YAML::Node(), "stream_width_bits",
+      x.refuse(YAML::Node(), "stream_width_bits",
              fmt::format("{} bits: Xillybus's revision A cores (Zynq's) take 8-, 16- or 32-bit streams", p.xillybus.stream_width_bits));
     p.xillybus.bandwidth_bytes_per_s = x.param("bandwidth_mb_s", 0.001, 1e5).value * 1e6;
     p.xillybus.call_latency_s = x.param("call_latency_us", 0, 1e6).value * 1e-6;
@@ -141,7 +142,7 @@ Platform load_platform(const std::string& file, const TreeSource* source) {
     p.axi_dma.length_bits = static_cast<int>(d.param("length_bits", 8, 26).value);
     p.axi_dma.stream_width_bits = static_cast<int>(d.param("stream_width_bits", 8, 1024).value);
     if (p.axi_dma.stream_width_bits & (p.axi_dma.stream_width_bits - 1))
-      d.fail(YAML::Node(), "stream_width_bits",
+      d.refuse(YAML::Node(), "stream_width_bits",
              fmt::format("{} bits: PG021's Stream Data Width is 8, 16, 32, 64, 128, 256, 512 or 1024", p.axi_dma.stream_width_bits));
     p.axi_dma.stream_clock_hz = d.param("stream_clock_mhz", 1, 1000).value * 1e6;
     p.axi_dma.memory_bytes_per_s = d.param("memory_mb_s", 1, 1e6).value * 1e6;

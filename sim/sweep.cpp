@@ -166,6 +166,23 @@ std::string describe(const SweepPoint& p) {
   return d;
 }
 
+// A refused point's outcome: at the sweep file's position of the value of `axis` (the
+// axis that caused it), with all the point's values; without one, the refusal as it
+// stands in the base.
+std::string refusal(const SweepPoint& p, const Infeasible& e, size_t axis) {
+  if (axis >= p.values.size()) return fmt::format("point {} ({}): {}", p.index, describe(p), e.what());
+  return fmt::format("{}: {}: point {} ({}): {}", p.value_at[axis], p.values[axis].first, p.index, describe(p),
+                     e.reason.empty() ? e.what() : e.reason);
+}
+
+// The axis a refusal found after loading is about: its keys come most telling first.
+size_t axis_of(const SweepPoint& p, const Infeasible& e) {
+  for (const std::string& k : e.keys)
+    for (size_t i = 0; i < p.values.size(); ++i)
+      if (related(k, p.values[i].first)) return i;
+  return p.values.size();
+}
+
 struct Override {
   std::string axis, file;  // the axis, and the config file its value goes into
   std::vector<std::string> path;
@@ -264,6 +281,17 @@ void resolve(const Sweep& s, const YAML::Node& base_tree, const std::string& kin
       p.power_w = e.platform.power_mw / 1000;
     }
     p.family = family_of_part(p.device["part"].get<std::string>());
+  } catch (const Infeasible& e) {
+    // Well-formed but refused (a width a data sheet does not allow, an unknown kernel):
+    // the point's outcome, not the sweep's.
+    size_t axis = p.values.size();
+    for (size_t i = 0; i < overrides.size() && axis == p.values.size(); ++i)
+      if (!e.file.empty() && canonical(e.file) == canonical(overrides[i].file) &&
+          related(e.key, fmt::format("{}", fmt::join(overrides[i].path, "."))))
+        axis = i;
+    if (axis == p.values.size()) axis = axis_of(p, e);
+    p.refused = refusal(p, e, axis);
+    return;
   } catch (const ConfigError& e) {
     for (const Override& o : overrides)
       if (!e.file.empty() && canonical(e.file) == canonical(o.file) && related(e.key, fmt::format("{}", fmt::join(o.path, "."))))
@@ -409,7 +437,11 @@ Sweep load_sweep(const std::string& file) {
     SweepPoint p;
     p.index = n + 1;
     for (size_t f = 0; f < s.factors.size(); ++f)
-      for (const auto& a : s.factors[f].axes) p.values.emplace_back(a.key, a.values[at[f]]);
+      for (const auto& a : s.factors[f].axes) {
+        p.values.emplace_back(a.key, a.values[at[f]]);
+        const YAML::Mark& m = a.marks[at[f]];
+        p.value_at.push_back(m.line < 0 ? s.file : fmt::format("{}:{}:{}", s.file, m.line + 1, m.column + 1));
+      }
     for (const auto& c : s.constraints)
       if (p.skipped_by.empty() && !keeps(s, c, p)) p.skipped_by = c.text;
     if (p.skipped_by.empty()) resolve(s, base_tree, kind, p);
@@ -451,7 +483,7 @@ json run_point(const SweepPoint& p) {
                                                : run_experiment(p.segmentation, quiet).summary;
     return {{"status", "ok"}, {"summary", summary}};
   } catch (const Infeasible& e) {
-    return {{"status", "infeasible"}, {"error", e.what()}};
+    return {{"status", "infeasible"}, {"error", refusal(p, e, axis_of(p, e))}};
   } catch (const sw::InputError& e) {
     return {{"status", "failed"}, {"kind", "bad input"}, {"error", e.what()}};
   } catch (const SimulationFault& e) {
@@ -673,6 +705,11 @@ int run_sweep(const Sweep& s, const std::string& dir_s, const SweepOptions& o) {
       out[i].error = "constraint " + p.skipped_by;
       continue;
     }
+    if (!p.refused.empty()) {
+      out[i].status = "infeasible";
+      out[i].error = p.refused;
+      continue;
+    }
     Resources need;
     for (const KernelBuild& k : p.kernels) {
       const std::string id = k.name() + "@" + p.family;
@@ -703,10 +740,13 @@ int run_sweep(const Sweep& s, const std::string& dir_s, const SweepOptions& o) {
       todo.push_back(i);
     }
   }
-  const size_t skipped = size_t(std::count_if(out.begin(), out.end(), [](const Outcome& x) { return x.status == "skipped"; }));
-  const size_t infeasible = size_t(std::count_if(out.begin(), out.end(), [](const Outcome& x) { return x.status == "infeasible"; }));
+  auto count = [&](const char* status) {
+    return size_t(std::count_if(out.begin(), out.end(), [&](const Outcome& x) { return x.status == status; }));
+  };
+  // Before running, only what the resources, the constraints, loading and the cache tell.
+  const size_t skipped = count("skipped");
   const std::string line = fmt::format("sweep {}: {} points ({} skipped by constraints, {} infeasible, {} cached)", s.name,
-                                       s.points.size(), skipped, infeasible, cached);
+                                       s.points.size(), skipped, count("infeasible"), cached);
   if (o.backend == "slurm") {
     fmt::print(stderr, "{}\n", line);
     std::map<size_t, std::string> lost;
@@ -846,8 +886,10 @@ int run_sweep(const Sweep& s, const std::string& dir_s, const SweepOptions& o) {
     }
   }
 
+  // Counted from the outcomes as they ended: a point may turn out infeasible only when it runs.
   std::string md = fmt::format("# Sweep {}\n\nBase: `{}`. {} points: {} ok, {} failed, {} infeasible, {} skipped by constraints.\n\n",
-                               s.name, fs::path(s.base).filename().string(), out.size(), ok.size(), failed, infeasible, skipped);
+                               s.name, fs::path(s.base).filename().string(), out.size(), count("ok"), failed,
+                               count("infeasible"), skipped);
   md += "| point |";
   for (const auto& a : axes) md += " " + a + " |";
   md += fmt::format(" status | latency ({}) | LUT | FF | BRAM36 | DSP | energy (J) |\n|---:|", s.latency_unit);

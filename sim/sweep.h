@@ -42,6 +42,8 @@ struct SweepConstraint {
 struct SweepPoint {
   size_t index = 0;                                 // 1-based, in expansion order
   std::vector<std::pair<std::string, YAML::Node>> values;  // axis key -> value
+  std::vector<std::string> value_at;                // each value's file:line:column in the sweep file
+  std::string refused;                              // why its integration is refused (infeasible), or empty
   std::string skipped_by;                           // the constraint that skipped it, or empty
   std::string hash;                                 // of the resolved config and the build
   std::string kind;                                 // segmentation, slam or offload

@@ -299,7 +299,7 @@ TEST(StreamWidths, PlatformsRefuseWidthsTheirIpCannotHave) {
                 .find("axi_dma.stream_width_bits: 48 bits: PG021's Stream Data Width is 8, 16, 32"),
             std::string::npos);
   EXPECT_NE(load("stream_width_bits: \\{value: 32, source: \"the Xillinux", "stream_width_bits: {value: 64, source: \"the Xillinux")
-                .find("xillybus.stream_width_bits.value: 64 is out of range [8, 32]"),
+                .find("64 bits: Xillybus's revision A cores (Zynq's) take 8-, 16- or 32-bit streams"),
             std::string::npos);
   EXPECT_NE(load("stream_width_bits: \\{value: 32, source: \"the Xillinux", "stream_width_bits: {value: 24, source: \"the Xillinux")
                 .find("24 bits: Xillybus's revision A cores (Zynq's) take 8-, 16- or 32-bit streams"),
