@@ -25,7 +25,7 @@ cpu_s() {  # the CPU seconds of `cosim run CONFIG --out DIR`
   t=$( { time ./build/cosim run "$1" --out "$2" >/dev/null; } 2>&1 )
   echo "$t" | awk '{print $1 + $2}'
 }
-for case in "fir axi_dma 2000000" "fir axis_fifo 8000"; do
+for case in "og axi_dma 1500000" "og axis_fifo 8000"; do
   set -- $case
   sed -e "s|platform: ../platforms/|platform: $plat|" -e "s|kernel: edt |kernel: $1 |" -e "s|words: 4096 |words: $3 |" \
       -e "s|integration: axi_dma |integration: $2 |" configs/experiments/offload.yaml > "$out/direct.yaml"
