@@ -128,6 +128,15 @@ target_compile_definitions(cosim_tests PRIVATE
 include(GoogleTest)
 gtest_discover_tests(cosim_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
+# The NUS reproduction's full-size RTL check on its own 1000 scans (sim/rtl_full_size.h):
+# minutes of host time, so label slow, out of the default suite.
+add_executable(cosim_slow_tests tests/slow/rtl_full_size_test.cpp)
+target_link_libraries(cosim_slow_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+add_dependencies(cosim_slow_tests cosim)
+target_compile_definitions(cosim_slow_tests PRIVATE COSIM_BINARY="$<TARGET_FILE:cosim>")
+gtest_discover_tests(cosim_slow_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS slow TIMEOUT 7200)
+
 # Sweeps through a real Slurm: a one-node cluster on this machine (scripts/slurm-local.sh),
 # started before these tests and stopped after them. In the default suite: a cluster
 # that cannot start fails Slurm.ClusterStarts, and with it every test that needs it.

@@ -97,6 +97,7 @@ SlamExperiment load_slam_experiment(const std::string& file, const TreeSource* s
       h.fail(YAML::Node(), "unroll", "the EDT kernel is built for UNROLL 1 (default directives) or 8");
     e.directives.merge = h.boolean("loop_merge", false);
     e.integration = h.choice("integration", {"axi_dma", "axis_fifo"}, "axi_dma");
+    if (h.has("rtl_full_size")) e.rtl_full_size = load_rtl_full_size(h.section("rtl_full_size"));
     h.finish();
   }
   if (e.integration == "axis_fifo" || root.has("axis_fifo")) {
@@ -278,7 +279,7 @@ json cosim_edt_offload(SlamExperiment e, const sw::BinaryGrid& g, bool rtl, bool
   if (!(map == sw::edt_bounded(g, hls::kEdtMaxDist)))
     throw SimulationFault("simulation fault: the EDT IP's map differs from the software's");
   json r{{"seconds", took}, {"cells", g.cells.size()}};
-  if (rtl) r["kernel_cycles"] = kernel->runs().empty() ? 0 : kernel->runs().front().cycles;
+  r["kernel_cycles"] = !rtl ? model->busy_cycles() : kernel->runs().empty() ? 0 : kernel->runs().front().cycles;
   return r;
 }
 
@@ -432,7 +433,9 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
   uint64_t calls = 0, words = 0, kernel_cycles = 0, occupied = 0;
   int32_t max_w = 0, max_h = 0;
   sw::LoopCounts exact_edt;  // Meijster's exact EDT on the same grids, for comparison
-  slam.on_grid([&](const sw::BinaryGrid& g, double) {
+  FullSizeGrids full_size_grids(e.rtl_full_size);
+  slam.on_grid([&](const sw::BinaryGrid& g, double pixel) {
+    full_size_grids.offer(g, pixel);
     ++calls;
     sw::edt_exact(g, e.slam.max_dist, &exact_edt);
     words += g.cells.size();
@@ -513,6 +516,8 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
                                   [&] { return cosim_edt_offload(e, crop, false); },
                                   [&] { return cosim_edt_offload(e, crop, true, true); }});
   const json& offload = crops[0];
+  const RtlFullSizeResult full_size_check =
+      rtl_full_size_check(full_size_grids, e.directives, e.integration, edt_offload_runner(e), say);
 
   say("all scans, KV260 + EDT IP, co-simulated");
   const size_t max_cells = size_t(max_w + 4) * size_t(max_h + 4);
@@ -608,10 +613,21 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
       if (!q.calibrated.empty())
         calibrated.push_back({{"parameter", q.key}, {"platform", p->name}, {"value", q.value}, {"figure", q.calibrated}, {"note", q.note}});
   s["calibrated_parameters"] = calibrated;
+  if (full_size_grids.on()) s["accelerator"]["rtl_full_size"] = full_size_check.summary;
 
   const double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - host_start).count();
   say(fmt::format("done in {:.2f} s of host time", host_s));
-  return {s, {{"host_seconds", host_s}}};
+  json host{{"host_seconds", host_s}};
+  host.update(full_size_check.host);
+  return {s, host};
+}
+
+EdtOffloadRun edt_offload_runner(const SlamExperiment& e) {
+  return [e](hls::EdtDirectives d, const sw::BinaryGrid& g, bool rtl) {
+    SlamExperiment with = e;
+    with.directives = d;
+    return cosim_edt_offload(with, g, rtl);
+  };
 }
 
 namespace {
@@ -715,6 +731,7 @@ std::string slam_report(const SlamExperiment& e, const json& s) {
       directives_text(e.directives), a["edt_latency_mean_per_grid_s"].get<double>(),
       a["edt_latency_small_map_s"].get<double>(), bounded_sw, with_ip, bounded_sw / with_ip, exact_sw,
       with_ip > exact_sw ? "slower than" : "faster than", with_table7);
+  if (a.contains("rtl_full_size")) r += rtl_full_size_section(a["rtl_full_size"]);
   const json& es = s["esp32"];
   r += fmt::format("\n## ESP32-S3 + edge over HTTP (the document's sections 12-14)\n\n"
                    "{} scans: {:.2f} s in all: the Wi-Fi link {:.2f} s, the ESP32's own work {:.2f} s, the edge's SLAM "

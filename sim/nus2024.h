@@ -8,6 +8,7 @@
 
 #include "hls/edt.h"
 #include "sim/experiment.h"
+#include "sim/rtl_full_size.h"
 #include "sw/museum.h"
 #include "sw/odometry_noise.h"
 #include "sw/slam.h"
@@ -30,6 +31,7 @@ struct SlamExperiment {
   hls::EdtDirectives directives;
   std::string integration = "axi_dma";  // or axis_fifo: the document's alternative (15.3.4.2)
   models::AxisFifoIpParams fifo;        // with axis_fifo
+  std::optional<RtlFullSizeParams> rtl_full_size;  // accelerator.rtl_full_size: the RTL at full size
 };
 
 // True if the YAML file declares `kind: slam`.
@@ -45,6 +47,9 @@ void check_slam_grid_size(const SlamExperiment& e, uint64_t max_cells);
 // image_dir: where to write map.png (the map, the trajectory and the reference); empty
 // for none.
 RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, const std::string& image_dir = "");
+// One grid through cosim_edt_offload (the PS program, the attachment, the Verilated
+// kernel or the IP's model) under the given directives, the rest as e says.
+EdtOffloadRun edt_offload_runner(const SlamExperiment& e);
 std::string slam_report(const SlamExperiment& e, const nlohmann::json& summary);
 
 }  // namespace sim

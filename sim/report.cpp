@@ -13,6 +13,7 @@
 
 #include "sim/files.h"
 #include "sim/resources.h"
+#include "sim/rtl_full_size.h"
 #include "sim/selection.h"
 
 namespace sim {
@@ -182,6 +183,7 @@ void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
                     "See `nus2024/report.md`.\n",
                     a["edt_latency_mean_per_grid_s"].get<double>(), a["edt_latency_small_map_s"].get<double>(),
                     e.hls_map_side, r.summary["workload"]["scans"].get<uint64_t>(), a["total_full_size_s"].get<double>(), a["total_document_method_s"].get<double>());
+  if (a.contains("rtl_full_size")) md += rtl_full_size_section(a["rtl_full_size"]);
   // Figure 9's two distance transforms against our one, and what that does to the 140 s.
   auto pub = [&](const std::string& id) {
     for (const auto& p : published)

@@ -21,7 +21,9 @@ std::string slurp(const fs::path& p) {
 std::string variant(const std::string& from, const std::string& to, const std::string& name) {
   std::string s = slurp("configs/experiments/nus2024.yaml");
   for (auto [a, b] : {std::pair<std::string, std::string>{"count: 1000", "count: 40"},
-                      {"dma_demo_words: 8294400", "dma_demo_words: 100000"}, {from, to}}) {
+                      {"dma_demo_words: 8294400", "dma_demo_words: 100000"},
+                      {"  rtl_full_size: {", "  # rtl_full_size: {"},  // tests/rtl_full_size_test.cpp's
+                      {from, to}}) {
     const auto at = s.find(a);
     if (!a.empty() && at != std::string::npos) s.replace(at, a.size(), b);
   }

@@ -30,6 +30,11 @@ accelerator:
   # The EDT IP's directives, the document's Table 7 (the report adds all three beside them):
   unroll: 1                   # loop unroll + array partition: 1 (default directives) or 8
   loop_merge: false           # true: the output loop merged into processing
+  # The Verilated EDT kernel at full size against the IP's model the totals use: the
+  # largest grid the SLAM builds and `draws` more drawn with `seed`, offloaded under the
+  # default directives and Table 7's; over 0.1 % apart is a simulation fault (exit 3).
+  # Without this key the check does not run.
+  rtl_full_size: {draws: 2, seed: 1}
 axis_fifo:                    # the AXI4-Stream FIFO core (PG080), used with integration: axis_fifo
   tx_depth_words: {value: 8192, source: "PG080: C_TX_FIFO_DEPTH, a Vivado option from 512 to 128k words; 8k words (32 kB) chosen here"}
   rx_depth_words: {value: 8192, source: "PG080: C_RX_FIFO_DEPTH, as above"}
