@@ -517,7 +517,7 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
                                   [&] { return cosim_edt_offload(e, crop, true, true); }});
   const json& offload = crops[0];
   const RtlFullSizeResult full_size_check =
-      rtl_full_size_check(full_size_grids, e.directives, e.integration, edt_offload_runner(e), say);
+      rtl_full_size_check(full_size_grids, e.directives, edt_offload_runner(e, kRtlFullSizeIntegration), say);
 
   say("all scans, KV260 + EDT IP, co-simulated");
   const size_t max_cells = size_t(max_w + 4) * size_t(max_h + 4);
@@ -622,10 +622,11 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
   return {s, host};
 }
 
-EdtOffloadRun edt_offload_runner(const SlamExperiment& e) {
-  return [e](hls::EdtDirectives d, const sw::BinaryGrid& g, bool rtl) {
+EdtOffloadRun edt_offload_runner(const SlamExperiment& e, const std::string& integration) {
+  return [e, integration](hls::EdtDirectives d, const sw::BinaryGrid& g, bool rtl) {
     SlamExperiment with = e;
     with.directives = d;
+    with.integration = integration;
     return cosim_edt_offload(with, g, rtl);
   };
 }

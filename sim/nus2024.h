@@ -48,8 +48,9 @@ void check_slam_grid_size(const SlamExperiment& e, uint64_t max_cells);
 // for none.
 RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, const std::string& image_dir = "");
 // One grid through cosim_edt_offload (the PS program, the attachment, the Verilated
-// kernel or the IP's model) under the given directives, the rest as e says.
-EdtOffloadRun edt_offload_runner(const SlamExperiment& e);
+// kernel or the IP's model) under the given directives and attachment (axi_dma or
+// axis_fifo), the rest as e says.
+EdtOffloadRun edt_offload_runner(const SlamExperiment& e, const std::string& integration);
 std::string slam_report(const SlamExperiment& e, const nlohmann::json& summary);
 
 }  // namespace sim

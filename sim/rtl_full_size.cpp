@@ -97,8 +97,7 @@ json check_rtl_against_model(const std::vector<FullSizeGrids::Pick>& picks, cons
   return rows;
 }
 
-RtlFullSizeResult rtl_full_size_check(const FullSizeGrids& grids, hls::EdtDirectives configured, const std::string& integration,
-                                      const EdtOffloadRun& run, const std::function<void(const std::string&)>& say) {
+RtlFullSizeResult rtl_full_size_check(const FullSizeGrids& grids, hls::EdtDirectives configured, const EdtOffloadRun& run, const std::function<void(const std::string&)>& say) {
   if (!grids.on()) return {};
   const auto picks = grids.picks();
   const auto pairings = full_size_pairings(configured);
@@ -114,7 +113,7 @@ RtlFullSizeResult rtl_full_size_check(const FullSizeGrids& grids, hls::EdtDirect
     rtl_cycles += r["rtl_cycles"].get<uint64_t>();
   }
   // The seed and draws, so the grids can be drawn again; how many there were to draw from.
-  json summary{{"seed", grids.params()->seed}, {"draws", grids.params()->draws}, {"integration", integration},
+  json summary{{"seed", grids.params()->seed}, {"draws", grids.params()->draws}, {"integration", kRtlFullSizeIntegration},
                {"grids_offered", grids.offered()}, {"tolerance_pct", 100 * kRtlModelTolerance},
                {"largest_difference_pct", largest}, {"rtl_cycles_stepped", rtl_cycles}, {"offloads", rows}};
   return {summary, {{"rtl_full_size_host_seconds", host_s}, {"rtl_full_size_offloads", 2 * rows.size()}}};
@@ -122,15 +121,15 @@ RtlFullSizeResult rtl_full_size_check(const FullSizeGrids& grids, hls::EdtDirect
 
 std::string rtl_full_size_section(const json& c) {
   if (c.is_null()) return "";
-  const bool fifo = c["integration"].get<std::string>() == "axis_fifo";
   std::string r = fmt::format(
       "\n## The EDT kernel's RTL at full size\n\n"
       "The largest grid the SLAM builds, and others drawn with seed {} from its {} grids, each offloaded through the PS "
-      "program (sw/edt_offload), {} and the Verilated EDT kernel, and again through the IP's transaction-level model "
-      "(models/edt_ip_model), under the default directives and Table 7's (edt_u8_m: unroll 8 on a grid partitioned "
-      "cyclic 8, loop merge):\n\n"
+      "program (sw/edt_offload), the AXI DMA and the Verilated EDT kernel, and again through the IP's transaction-level "
+      "model (models/edt_ip_model), under the default directives and Table 7's (edt_u8_m: unroll 8 on a grid "
+      "partitioned cyclic 8, loop merge). Through the DMA whatever the attachment, because behind the AXI4-Stream FIFO "
+      "the kernel stalls on the full receive FIFO, which the model leaves out by design.\n\n"
       "| grid | chosen | size | directives | RTL cycles | model cycles | difference |\n|---:|---|---|---|---:|---:|---:|\n",
-      c["seed"].get<uint64_t>(), c["grids_offered"].get<uint64_t>(), fifo ? "the AXI4-Stream FIFO" : "the AXI DMA");
+      c["seed"].get<uint64_t>(), c["grids_offered"].get<uint64_t>());
   for (const auto& o : c["offloads"])
     r += fmt::format("| {} | {} | {} | {} | {} | {} | {:+.4f} % |\n", o["grid"].get<uint64_t>(), o["chosen"].get<std::string>(),
                      o["size"].get<std::string>(), o["directives"].get<std::string>(), o["rtl_cycles"].get<uint64_t>(),

@@ -30,6 +30,11 @@ RtlFullSizeParams load_rtl_full_size(Section s);
 
 // Issue 13's bound on the model against the RTL, as a fraction of the RTL's cycles.
 constexpr double kRtlModelTolerance = 0.001;
+// The check offloads through the AXI DMA whatever the experiment's attachment: the DMA
+// drains the kernel's output as fast as it comes, so the kernel's cycles are its own.
+// Behind the AXI4-Stream FIFO the kernel stalls on the full receive FIFO, which the
+// model leaves out by design (models/edt_ip_model.h; the crop's exact run measures it).
+constexpr const char* kRtlFullSizeIntegration = "axi_dma";
 
 // The grids the check takes, chosen while the SLAM builds them (keeping them all would
 // take hundreds of MB): the largest by cells (the first of equals), and `draws` of the
@@ -77,7 +82,8 @@ std::vector<DirectivePairing> full_size_pairings(hls::EdtDirectives configured);
 
 // One grid through the co-simulated offload under `d`: the Verilated kernel (rtl) or the
 // IP's model; returns at least {seconds, kernel_cycles} and throws SimulationFault if the
-// map is not the software's (sim/nus2024.h's edt_offload_runner).
+// map is not the software's (sim/nus2024.h's edt_offload_runner, through
+// kRtlFullSizeIntegration).
 using EdtOffloadRun = std::function<nlohmann::json(hls::EdtDirectives d, const sw::BinaryGrid& g, bool rtl)>;
 
 // Every pick under every pairing, the RTL's and the model's runs in child processes: a
@@ -93,8 +99,7 @@ nlohmann::json check_rtl_against_model(const std::vector<FullSizeGrids::Pick>& p
 struct RtlFullSizeResult {
   nlohmann::json summary, host = nlohmann::json::object();
 };
-RtlFullSizeResult rtl_full_size_check(const FullSizeGrids& grids, hls::EdtDirectives configured,
-                                      const std::string& integration, const EdtOffloadRun& run,
+RtlFullSizeResult rtl_full_size_check(const FullSizeGrids& grids, hls::EdtDirectives configured, const EdtOffloadRun& run,
                                       const std::function<void(const std::string&)>& say);
 
 // The check's table and sentence for REPRODUCTION.md and report.md; "" when it did not run.

@@ -103,7 +103,7 @@ TEST(RtlFullSize, PairsTheDefaultAndTable7sDirectivesEachWithItself) {
 TEST(RtlFullSize, ModelAgreesWithTheRtlAndAPerturbedModelIsAFault) {
   const sim::SlamExperiment e = sim::load_slam_experiment("configs/experiments/nus2024.yaml");
   const std::vector<FullSizeGrids::Pick> picks{{0, "largest", 0.1, testing_support::random_grid(29, 23, 0.05, 5)}};
-  const json rows = sim::check_rtl_against_model(picks, sim::full_size_pairings({}), sim::edt_offload_runner(e));
+  const json rows = sim::check_rtl_against_model(picks, sim::full_size_pairings({}), sim::edt_offload_runner(e, "axi_dma"));
   ASSERT_EQ(rows.size(), 2u);
   for (const auto& r : rows) {
     EXPECT_GT(r["rtl_cycles"].get<uint64_t>(), 29u * 23u);
@@ -113,7 +113,7 @@ TEST(RtlFullSize, ModelAgreesWithTheRtlAndAPerturbedModelIsAFault) {
   EXPECT_NE(rows[0]["rtl_cycles"], rows[1]["rtl_cycles"]);  // two directive sets, two schedules
   const sim::DirectivePairing wrong{{}, {8, true}};
   try {
-    sim::check_rtl_against_model(picks, {wrong}, sim::edt_offload_runner(e));
+    sim::check_rtl_against_model(picks, {wrong}, sim::edt_offload_runner(e, "axi_dma"));
     FAIL() << "a model given other directives passed";
   } catch (const sim::SimulationFault& x) {
     const std::string m = x.what();
