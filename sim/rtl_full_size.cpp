@@ -116,7 +116,7 @@ RtlFullSizeResult rtl_full_size_check(const FullSizeGrids& grids, hls::EdtDirect
   json summary{{"seed", grids.params()->seed}, {"draws", grids.params()->draws}, {"integration", kRtlFullSizeIntegration},
                {"grids_offered", grids.offered()}, {"tolerance_pct", 100 * kRtlModelTolerance},
                {"largest_difference_pct", largest}, {"rtl_cycles_stepped", rtl_cycles}, {"offloads", rows}};
-  return {summary, {{"rtl_full_size_host_seconds", host_s}, {"rtl_full_size_offloads", 2 * rows.size()}}};
+  return {summary, {{"rtl_full_size_host_seconds", host_s}}};
 }
 
 std::string rtl_full_size_section(const json& c) {
