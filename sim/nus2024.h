@@ -8,6 +8,7 @@
 
 #include "hls/edt.h"
 #include "sim/experiment.h"
+#include "sim/rtl_full_size.h"
 #include "sw/museum.h"
 #include "sw/odometry_noise.h"
 #include "sw/slam.h"
@@ -32,6 +33,7 @@ struct SlamExperiment {
   models::AxisFifoIpParams fifo;        // with axis_fifo
   // The desktop's other builds' mix tables (sim/desktop_builds.h): an open reading.
   std::vector<std::string> desktop_other_mixes;
+  std::optional<RtlFullSizeParams> rtl_full_size;  // accelerator.rtl_full_size: the RTL at full size
 };
 
 // True if the YAML file declares `kind: slam`.
@@ -47,6 +49,10 @@ void check_slam_grid_size(const SlamExperiment& e, uint64_t max_cells);
 // image_dir: where to write map.png (the map, the trajectory and the reference); empty
 // for none.
 RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, const std::string& image_dir = "");
+// One grid through cosim_edt_offload (the PS program, the attachment, the Verilated
+// kernel or the IP's model) under the given directives and attachment (axi_dma or
+// axis_fifo), the rest as e says.
+EdtOffloadRun edt_offload_runner(const SlamExperiment& e, const std::string& integration);
 std::string slam_report(const SlamExperiment& e, const nlohmann::json& summary);
 
 }  // namespace sim
