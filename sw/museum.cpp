@@ -6,6 +6,10 @@
 #include <limits>
 #include <random>
 
+#include <fmt/format.h>
+
+#include "sw/pointcloud.h"  // InputError
+
 namespace sw {
 namespace {
 
@@ -56,7 +60,14 @@ Museum synthetic_museum(const MuseumParams& p, const LidarGeometry& geometry) {
     const double x = -h + 6 + (i % 4) * (p.hall - 12) / 3, y = (i / 4 - 1) * 11.0 + (i % 2 ? 1.5 : -1.5);
     if (clear_of_walk(x, y, 0.6, 0.6)) add_box(m.walls, x, y, 0.6, 0.6);
   }
-  for (int placed = 0; placed < p.exhibits;) {
+  // A hall too small for its exhibits would draw forever: the draw is bounded, and what
+  // cannot be placed is refused, not left out.
+  constexpr int kDrawsPerExhibit = 10000;
+  for (int placed = 0, draws = 0; placed < p.exhibits; ++draws) {
+    if (draws == kDrawsPerExhibit * p.exhibits)
+      throw InputError(fmt::format("workload.hall_m {}: no room for {} exhibits clear of the walk ({} placed): "
+                                   "a larger hall or fewer workload.exhibits",
+                                   p.hall, p.exhibits, placed));
     const double cx = -h + 3 + unit(rng) * (p.hall - 6), cy = -h + 3 + unit(rng) * (p.hall - 6);
     const double sx = 1 + unit(rng) * 2, sy = 0.5 + unit(rng) * 1.5;
     if (!clear_of_walk(cx, cy, sx, sy)) continue;

@@ -84,6 +84,12 @@
   args: [run, experiments/s.yaml, --out, out]
   exit: 2
   message: 'experiments/s\.yaml:\d+:12: slam\.pixel_m: 0\.01 m makes grids of up to 100\d{6} cells a scan .*--max-grid-cells'
+- name: slam_hall_too_small_for_its_exhibits
+  files:
+    experiments/s.yaml: {copy: configs/experiments/nus2024.yaml, replace: [['hall_m: 38', 'hall_m: 9']]}
+  args: [run, experiments/s.yaml, --out, out]
+  exit: 2
+  message: 'workload\.hall_m 9: no room for 8 exhibits clear of the walk \(0 placed\)'
 
 # --- data files -------------------------------------------------------------------------
 - name: carmen_pose_1e308
