@@ -8,6 +8,7 @@
 #include <systemc>
 
 #include "hls/edt.h"
+#include "sim/figure9.h"
 #include "sim/lidar_server.h"
 #include "sim/images.h"
 #include "sim/plots.h"
@@ -81,6 +82,10 @@ SlamExperiment load_slam_experiment(const std::string& file, const TreeSource* s
     if (e.slam.max_dist != hls::kEdtMaxDist)
       s.fail(YAML::Node(), "max_dist", fmt::format("the EDT kernel is built for max_dist {}", hls::kEdtMaxDist));
     const std::string edt = s.choice("edt", {"bounded", "exact", "naive"}, "bounded");
+    // When the fine grid is built: the reading of Figure 9's two transforms (sim/figure9.h).
+    e.slam.fine_grid = s.choice("fine_grid", {"key_scans", "every_scan"}, fine_grid_name(kDefaultFineGrid)) == "every_scan"
+                           ? sw::FineGrid::every_scan
+                           : sw::FineGrid::key_scans;
     // The platforms run the document's bounded EDT; its fast exact-count form stands in
     // for it (sw/edt.h), the others are the algorithm alternatives.
     e.slam.edt = edt == "bounded" ? sw::EdtKind::bounded_counted : edt == "exact" ? sw::EdtKind::exact : sw::EdtKind::naive;
@@ -130,6 +135,38 @@ void check_slam_grid_size(const SlamExperiment& e, uint64_t max_cells) {
 namespace {
 
 double seconds(const models::CpuCost& cpu, const sw::LoopCounts& m) { return cpu.cycles(m) / cpu.params().clock_hz; }
+
+// The grids a SLAM run transforms: their sizes and the EDT kernel's cycles for them, the
+// fine grids' (the IP's) apart.
+struct GridTally {
+  explicit GridTally(const SlamExperiment& e) : e_(e) {}
+  void add(const sw::BinaryGrid& g, double pixel) {
+    // every_scan builds the last key scan's fine grid again: its cycles are the same.
+    if (g.width != last_.width || g.height != last_.height || g.cells != last_.cells) {
+      last_ = g;
+      last_cycles_ = hls::edt_cycles(g.cells.data(), g.width, g.height, e_.directives);
+    }
+    ++calls;
+    words += g.cells.size();
+    kernel_cycles += last_cycles_;
+    for (auto c : g.cells) occupied += c;
+    max_w = std::max(max_w, g.width);
+    max_h = std::max(max_h, g.height);
+    if (pixel < e_.slam.pixel) {
+      ++fine_calls;
+      fine_words += g.cells.size();
+      fine_kernel_cycles += last_cycles_;
+    }
+  }
+  uint64_t calls = 0, words = 0, kernel_cycles = 0, occupied = 0;
+  uint64_t fine_calls = 0, fine_words = 0, fine_kernel_cycles = 0;
+  int32_t max_w = 0, max_h = 0;
+
+ private:
+  const SlamExperiment& e_;
+  sw::BinaryGrid last_;
+  uint64_t last_cycles_ = 0;
+};
 
 // The AXI DMA model moving `words` 32-bit words out and back through a loopback, driven
 // like PYNQ's demo: S2MM armed, MM2S sent, both waited on, buffers flushed and
@@ -287,7 +324,8 @@ json cosim_edt_offload(SlamExperiment e, const sw::BinaryGrid& g, bool rtl, bool
 // the EDT IP's transaction-level model (cycle-equal to its RTL, see
 // models/edt_ip_model.h) and back, and everything else the SLAM executes is charged to
 // the A53 as it happens.
-json cosim_all_scans(const SlamExperiment& e, const sw::ScanLog& log, size_t max_cells, hls::EdtDirectives directives) {
+json cosim_all_scans(const SlamExperiment& e, sw::FineGrid reading, const sw::ScanLog& log, size_t max_cells,
+                     hls::EdtDirectives directives) {
   const Platform& kria = e.kria;
   models::Memory mem(0x1000'0000, 8 * max_cells + (1 << 20));
   models::AxisFifo to_ip("to_edt", 1 << 10), from_ip("from_edt", size_t(max_cells) + 16);
@@ -305,7 +343,11 @@ json cosim_all_scans(const SlamExperiment& e, const sw::ScanLog& log, size_t max
       at.start(e, max_cells);
       sw::EdtOffload& accelerator = *at.offload;
       sw::SlamParams p = e.slam;
+      p.fine_grid = reading;
       sw::Slam* slam_ptr = nullptr;
+      // The IP takes the fine grids (euclidean_distance_transform2, the one the document
+      // accelerates); the coarse grids' EDT stays on the A53.
+      bool fine = false;
       sw::LoopCounts charged;
       // What the SLAM has executed and not yet been charged for (all but the EDT, which
       // the accelerator does).
@@ -318,9 +360,16 @@ json cosim_all_scans(const SlamExperiment& e, const sw::ScanLog& log, size_t max
       };
       p.edt_offload = [&](const sw::BinaryGrid& g) {
         charge();
-        return accelerator.run(g);
+        if (fine) return accelerator.run(g);
+        sw::LoopCounts edt;
+        sw::DistanceMap m = p.edt == sw::EdtKind::exact   ? sw::edt_exact(g, p.max_dist, &edt)
+                            : p.edt == sw::EdtKind::naive ? sw::edt_naive(g, p.max_dist, &edt)
+                                                          : sw::edt_bounded_counted(g, int32_t(p.max_dist), &edt);
+        ps.account(edt);
+        return m;
       };
       sw::Slam slam(log.geometry, p);
+      slam.on_grid([&](const sw::BinaryGrid&, double pixel) { fine = pixel < p.pixel; });
       slam_ptr = &slam;
       const auto t0 = sc_core::sc_time_stamp();
       for (const auto& s : log.scans) {
@@ -428,19 +477,16 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
 
   say("SLAM");
   sw::Slam slam(log.geometry, e.slam);
-  // Each grid the EDT runs on: its size and the EDT kernel's cycles for it.
-  uint64_t calls = 0, words = 0, kernel_cycles = 0, occupied = 0;
-  int32_t max_w = 0, max_h = 0;
+  // Each grid the EDT runs on: its size and the EDT kernel's cycles for it; the fine
+  // grids' apart (the IP's, euclidean_distance_transform2's).
+  GridTally grids(e);
   sw::LoopCounts exact_edt;  // Meijster's exact EDT on the same grids, for comparison
-  slam.on_grid([&](const sw::BinaryGrid& g, double) {
-    ++calls;
+  slam.on_grid([&](const sw::BinaryGrid& g, double pixel) {
+    grids.add(g, pixel);
     sw::edt_exact(g, e.slam.max_dist, &exact_edt);
-    words += g.cells.size();
-    kernel_cycles += hls::edt_cycles(g.cells.data(), g.width, g.height, e.directives);
-    for (auto c : g.cells) occupied += c;
-    max_w = std::max(max_w, g.width);
-    max_h = std::max(max_h, g.height);
   });
+  const uint64_t &calls = grids.calls, &words = grids.words, &occupied = grids.occupied;
+  const int32_t &max_w = grids.max_w, &max_h = grids.max_h;
   // What each scan cost the SLAM: the edge's work for that scan in the ESP32 + edge split.
   std::vector<sw::LoopCounts> per_scan;
   sw::LoopCounts before;
@@ -456,6 +502,18 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
     before = now;
   }
   const sw::SlamProfile& prof = slam.profile();
+  // The other reading of Figure 9's transforms, for its profile and figures beside these.
+  const sw::FineGrid other = other_reading(e.slam.fine_grid);
+  GridTally other_grids(e);
+  sw::SlamProfile other_prof;
+  {
+    sw::SlamParams p = e.slam;
+    p.fine_grid = other;
+    sw::Slam s(log.geometry, p);
+    s.on_grid([&](const sw::BinaryGrid& g, double pixel) { other_grids.add(g, pixel); });
+    for (const auto& scan : log.scans) s.step(scan);
+    other_prof = s.profile();
+  }
   if (!image_dir.empty()) {
     // The reference moved into the map's frame by the ATE's alignment, inverted (the
     // rigid least-squares fit of the reference onto the path).
@@ -469,24 +527,33 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
   }
 
   // Software on each platform: the SLAM's counts, function by function.
-  auto profile_on = [&](const Platform& p) {
+  // Figure 9's names: the fine grids' transform and matcher are euclidean_distance_transform2
+  // and FastMatch2, the coarse grids' euclidean_distance_transform and FastMatch (figure9.h).
+  auto profile_on = [&](const Platform& p, const sw::SlamProfile& prof) {
     const models::CpuCost cpu(p.cpu);
     json f = {{"ReadAScan", seconds(cpu, prof.read_scan)},
               {"ExtractLocalMap", seconds(cpu, prof.extract_local_map)},
               {"OccupationalGrid", seconds(cpu, prof.occupancy_grid)},
-              {"euclidean_distance_transform2", seconds(cpu, prof.edt)},
-              {"ScanMatch", seconds(cpu, prof.scan_match)},
+              {"euclidean_distance_transform2", seconds(cpu, prof.edt_fine)},
+              {"euclidean_distance_transform", seconds(cpu, prof.edt - prof.edt_fine)},
+              {"FastMatch2", seconds(cpu, prof.scan_match_fine)},
+              {"FastMatch", seconds(cpu, prof.scan_match - prof.scan_match_fine)},
               {"MapUpdate", seconds(cpu, prof.map_update)}};
     double total = 0;
     for (auto it = f.begin(); it != f.end(); ++it) total += it.value().get<double>();
-    // The algorithm alone: Meijster's exact linear-time EDT in place of the bounded one.
-    const double exact = seconds(cpu, exact_edt);
+    const double edt = f["euclidean_distance_transform2"].get<double>() + f["euclidean_distance_transform"].get<double>();
     return json{{"functions", f}, {"total_s", total}, {"edt2_s", f["euclidean_distance_transform2"]},
-                {"edt_fine_grids_s", seconds(cpu, prof.edt_fine)},
-                {"edt2_share", f["euclidean_distance_transform2"].get<double>() / total},
-                {"exact_edt_s", exact}, {"total_with_exact_edt_s", total - f["euclidean_distance_transform2"].get<double>() + exact}};
+                {"edt_s", f["euclidean_distance_transform"]}, {"edt2_share", f["euclidean_distance_transform2"].get<double>() / total},
+                {"all_edt_s", edt}};
   };
-  const json desktop = profile_on(e.desktop), kria = profile_on(e.kria);
+  json desktop = profile_on(e.desktop, prof), kria = profile_on(e.kria, prof);
+  // The algorithm alone: Meijster's exact linear-time EDT in place of the bounded one.
+  for (auto [j, p] : {std::pair<json*, const Platform*>{&desktop, &e.desktop}, {&kria, &e.kria}}) {
+    const double exact = seconds(models::CpuCost(p->cpu), exact_edt);
+    (*j)["exact_edt_s"] = exact;
+    (*j)["total_with_exact_edt_s"] = (*j)["total_s"].get<double>() - (*j)["all_edt_s"].get<double>() + exact;
+  }
+  const json other_desktop = profile_on(e.desktop, other_prof), other_kria = profile_on(e.kria, other_prof);
 
   // The EDT IP on the document's small C/RTL map: a random bitmap of the SLAM's own
   // occupancy density.
@@ -517,8 +584,9 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
   say("all scans, KV260 + EDT IP, co-simulated");
   const size_t max_cells = size_t(max_w + 4) * size_t(max_h + 4);
   const hls::EdtDirectives table7{8, true};
-  const auto all = in_children({[&] { return cosim_all_scans(e, log, max_cells, e.directives); },
-                                [&] { return cosim_all_scans(e, log, max_cells, table7); }});
+  const auto all = in_children({[&] { return cosim_all_scans(e, e.slam.fine_grid, log, max_cells, e.directives); },
+                                [&] { return cosim_all_scans(e, e.slam.fine_grid, log, max_cells, table7); },
+                                [&] { return cosim_all_scans(e, other, log, max_cells, e.directives); }});
   const json& all_scans = all[0];
   const json& all_scans_table7 = all[1];
 
@@ -545,21 +613,24 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
 
   // The KV260 + EDT IP, by the document's method (its Table 9) from these numbers...
   const double scans = double(log.scans.size());
-  const double doc_method = kria["total_s"].get<double>() - kria["edt2_s"].get<double>() + scans * (scan_s + hls_small_s);
-  // The same if only the fine grids' transform went to the IP, the coarse one staying on
-  // the A53 (one reading of Figure 9's two transforms; see REPRODUCTION.md).
-  const double doc_method_fine_only =
-      kria["total_s"].get<double>() - kria["edt_fine_grids_s"].get<double>() + scans * (scan_s + hls_small_s);
-  // ...and for the grids the SLAM really transforms: each one moved by the DMA (its time
-  // scaled from the 400 x 400 round trip) and run by the IP at its full size.
+  // (EDT2 is the fine grids' transform: the coarse grids' stays on the A53.)
+  auto doc_method_of = [&](const json& k) { return k["total_s"].get<double>() - k["edt2_s"].get<double>() + scans * (scan_s + hls_small_s); };
+  const double doc_method = doc_method_of(kria);
+  // ...and for the fine grids the SLAM really transforms: each one moved by the DMA (its
+  // time scaled from the 400 x 400 round trip) and run by the IP at its full size.
   const double per_word_s = scan_s / double(scan_words);
-  const double full_size = kria["total_s"].get<double>() - kria["edt2_s"].get<double>() +
-                           double(words) * per_word_s + double(kernel_cycles) * period;
+  auto full_size_of = [&](const json& k, const GridTally& g) {
+    return k["total_s"].get<double>() - k["edt2_s"].get<double>() + double(g.fine_words) * per_word_s +
+           double(g.fine_kernel_cycles) * period;
+  };
+  const double full_size = full_size_of(kria, grids);
 
   json s;
   s["experiment"] = e.name;
   s["workload"] = {{"scans", log.scans.size()}, {"data", e.data == "synthetic" ? "synthetic" : fs::path(e.data).filename().string()},
-                   {"edt_calls", calls}, {"edt_cells", words}, {"largest_grid", fmt::format("{}x{}", max_w, max_h)},
+                   {"fine_grid", fine_grid_name(e.slam.fine_grid)}, {"edt_calls", calls}, {"edt_cells", words},
+                   {"fine_grid_calls", grids.fine_calls}, {"fine_grid_cells", grids.fine_words},
+                   {"largest_grid", fmt::format("{}x{}", max_w, max_h)},
                    {"occupied_share", density}, {"map_points", slam.map_points().size()}};
   if (e.odometry_noise)
     s["workload"]["odometry_noise"] = {{"translation", e.noise.translation},
@@ -573,10 +644,11 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
   s["esp32"] = esp32;
   s["accelerator"] = {{"integration", e.integration}, {"dma_demo_s", demo_s}, {"dma_ns_per_word", ns_per_word}, {"dma_scan_round_trip_s", scan_s},
                       {"dma_ns_per_word_by_width_and_clock", dma_grid},
-                      {"edt_latency_small_map_s", hls_small_s}, {"edt_kernel_cycles_all_grids", kernel_cycles},
-                      {"edt_latency_mean_per_grid_s", calls ? double(kernel_cycles) * period / double(calls) : 0},
-                      {"total_document_method_s", doc_method}, {"total_document_method_fine_only_s", doc_method_fine_only},
-                      {"total_full_size_s", full_size},
+                      {"edt_latency_small_map_s", hls_small_s}, {"edt_kernel_cycles_all_grids", grids.kernel_cycles},
+                      {"edt_kernel_cycles_fine_grids", grids.fine_kernel_cycles},
+                      {"edt_latency_mean_per_grid_s",
+                       grids.fine_calls ? double(grids.fine_kernel_cycles) * period / double(grids.fine_calls) : 0},
+                      {"total_document_method_s", doc_method}, {"total_full_size_s", full_size},
                       {"cosim_offload", {{"grid", fmt::format("{}x{}", side, side)},
                                          {"seconds", offload["seconds"]},
                                          {"ip_model_seconds", crops[1]["seconds"]},
@@ -589,10 +661,29 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
     s["accelerator"]["cosim_offload"]["model_estimate_s"] =
         double(crop.cells.size()) * per_word_s + double(hls::edt_cycles(crop.cells.data(), side, side, e.directives)) * period;
   s["figures"] = {{"desktop.sw.total_s", desktop["total_s"]}, {"desktop.sw.edt2_s", desktop["edt2_s"]},
-                  {"desktop.sw.edt2_share", desktop["edt2_share"]}, {"kria.sw.total_s", kria["total_s"]},
+                  {"desktop.sw.edt2_share", desktop["edt2_share"]}, {"desktop.sw.edt_s", desktop["edt_s"]},
+                  {"kria.sw.total_s", kria["total_s"]},
                   {"kria.sw.edt2_s", kria["edt2_s"]}, {"kria.hls.edt_latency_s", hls_small_s},
                   {"kria.dma.ns_per_word", ns_per_word}, {"kria.dma.overhead_per_scan_s", scan_s},
                   {"kria.hw.total_s", doc_method}, {"esp32.edge.total_s", esp32["total_s"]}};
+  // Figure 9 row by row under both readings, with what follows from each (figure9.h).
+  {
+    auto reading_json = [&](sw::FineGrid g, const sw::SlamProfile& q, const GridTally& t, const json& d, const json& k,
+                            const json& cosim) {
+      json r = figure9_profile({g, q, uint64_t(log.scans.size()), t.fine_calls, t.calls - t.fine_calls, t.fine_words},
+                               models::CpuCost(e.desktop.cpu));
+      r["figures"] = {{"desktop.sw.edt2_share", d["edt2_share"]}, {"desktop.sw.total_s", d["total_s"]},
+                      {"kria.sw.total_s", k["total_s"]}, {"kria.sw.edt2_s", k["edt2_s"]}, {"kria.hw.total_s", doc_method_of(k)},
+                      {"total_full_size_s", full_size_of(k, t)}, {"cosim_all_scans_s", cosim["total_s"]}};
+      return r;
+    };
+    json f9;
+    f9["default"] = fine_grid_name(e.slam.fine_grid);
+    f9["readings"][fine_grid_name(e.slam.fine_grid)] = reading_json(e.slam.fine_grid, prof, grids, desktop, kria, all_scans);
+    f9["readings"][fine_grid_name(other)] = reading_json(other, other_prof, other_grids, other_desktop, other_kria, all[2]);
+    f9["evidence"] = figure9_evidence(f9["readings"]["key_scans"], f9["readings"]["every_scan"]);
+    s["figure9"] = f9;
+  }
   // The document's Table 11, with energy: power x time.
   auto row = [&](const std::string& what, const Platform& p, double run_s) {
     return json{{"system", what}, {"time_s", run_s}, {"power_mw", p.power_mw}, {"cost", p.cost},

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "sim/figure9.h"
 #include "sim/files.h"
 #include "sim/resources.h"
 #include "sim/selection.h"
@@ -182,46 +183,8 @@ void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
                     "See `nus2024/report.md`.\n",
                     a["edt_latency_mean_per_grid_s"].get<double>(), a["edt_latency_small_map_s"].get<double>(),
                     e.hls_map_side, r.summary["workload"]["scans"].get<uint64_t>(), a["total_full_size_s"].get<double>(), a["total_document_method_s"].get<double>());
-  // Figure 9's two distance transforms against our one, and what that does to the 140 s.
-  auto pub = [&](const std::string& id) {
-    for (const auto& p : published)
-      if (p.id == id) return p.value;
-    throw std::runtime_error(published_file + " has no " + id);
-  };
-  const json& f = r.summary["figures"];
-  const double doc_total = pub("p2.desktop.sw.total_s"), doc_edt2 = pub("p2.desktop.sw.edt2_s"), doc_edt = pub("p2.desktop.sw.edt_s");
-  const double doc_kria = pub("p2.kria.sw.total_s"), doc_kria_rest = doc_kria - pub("p2.kria.sw.edt2_s") - doc_edt * doc_kria / doc_total;
-  const double ours_edt = f["desktop.sw.edt2_s"].get<double>(), ours_total = f["desktop.sw.total_s"].get<double>();
-  const double ours_kria_rest = f["kria.sw.total_s"].get<double>() - f["kria.sw.edt2_s"].get<double>();
-  md += fmt::format(
-      "\nLike for like: Figure 9 lists two distance transforms, euclidean_distance_transform2 ({:.2f} s) and "
-      "euclidean_distance_transform ({:.2f} s). Our SLAM runs one bounded EDT on both of its grids (coarse and fine, as "
-      "the MATLAB LaserSLAM it follows does), so its EDT time, {:.2f} s ({:.2f} %), compares with the two together: "
-      "{:.2f} s ({:.2f} %), {:+.1f} %. The document's estimate subtracts only the first from the KV260's total, so its "
-      "140 s keeps the second on the A53 (scaled to the KV260, {:.1f} s). Without it, the document's KV260 spends "
-      "{:.1f} s outside the distance transforms, against our {:.1f} s ({:+.1f} %). That, rather than the accelerator, "
-      "is most of the gap between our {:.1f} s and the 140 s. The document does not say which grid went to which "
-      "transform, so the table above compares the figures as the document labels them.\n",
-      doc_edt2, doc_edt, ours_edt, 100 * ours_edt / ours_total, doc_edt2 + doc_edt, 100 * (doc_edt2 + doc_edt) / doc_total,
-      (ours_edt / (doc_edt2 + doc_edt) - 1) * 100, doc_edt * doc_kria / doc_total, doc_kria_rest, ours_kria_rest,
-      (ours_kria_rest / doc_kria_rest - 1) * 100, f["kria.hw.total_s"].get<double>());
-  // The other reading, measured: the C port's names (FastMatch2 beside FastMatch) suggest
-  // its euclidean_distance_transform2 is the fine grid's, which the document's 400 x 400
-  // input also fits.
-  const json& desk = r.summary["desktop"];
-  const double fine = desk["edt_fine_grids_s"].get<double>(), coarse = ours_edt - fine;
-  const double fine_only = r.summary["accelerator"]["total_document_method_fine_only_s"].get<double>();
-  md += fmt::format(
-      "\nRead the other way, with euclidean_distance_transform2 as the fine grid's transform (the C port's FastMatch2 "
-      "beside FastMatch suggests it, and so does the document's 400 x 400 input): our fine grids' EDT takes {:.2f} s "
-      "({:.2f} %, {:+.1f} % against the {:.2f} %) and the coarse grids' {:.2f} s ({:+.1f} % against the {:.2f} s). "
-      "Fine to coarse is {:.1f} to 1 in our SLAM, where the bounded window makes the cost follow the cells (a quarter "
-      "as many on the coarse grid); in Figure 9 it is {:.1f} to 1. The document's method with only the fine grids "
-      "offloaded gives {:.1f} s against the {:.0f} s ({:+.1f} %). Neither reading brings both figures within 15 %, and we "
-      "do not choose between them by which one fits.\n",
-      fine, 100 * fine / ours_total, (fine / ours_total / pub("p2.desktop.sw.edt2_share") - 1) * 100,
-      100 * pub("p2.desktop.sw.edt2_share"), coarse, (coarse / doc_edt - 1) * 100, doc_edt, fine / coarse, doc_edt2 / doc_edt,
-      fine_only, pub("p2.kria.hw.total_s"), (fine_only / pub("p2.kria.hw.total_s") - 1) * 100);
+  // Figure 9 row by row under each reading of its two transforms, and the evidence.
+  md += figure9_markdown(r.summary["figure9"]);
   md += provenance_section({&e.desktop, &e.kria, &e.esp32}, {"edt.", "slam.", "dma.", "fifo.", "edt_offload.", "esp32."},
                            "configs/published/wave1/nus2024.figures.json", figures);
   md += "\nCalibrated parameters (fitted to the figure named, and only to it):\n\n";

@@ -109,7 +109,13 @@ LocalGrid Slam::occupancy_grid(const std::vector<Point2>& pts, double pixel) {
 
 Pose2 Slam::fast_match(const LocalGrid& g, const std::vector<Point2>& scan, Pose2 pose, double t, double r,
                        std::vector<float>* best_hits) {
-  if (p_.counted) return match(g, scan, pose, t, r, best_hits, profile_.scan_match);
+  if (p_.counted) {
+    LoopCounts ops;
+    const Pose2 best = match(g, scan, pose, t, r, best_hits, ops);
+    profile_.scan_match += ops;
+    if (g.pixel < p_.pixel) profile_.scan_match_fine += ops;
+    return best;
+  }
   NoTally none;
   return match(g, scan, pose, t, r, best_hits, none);
 }
@@ -239,15 +245,17 @@ Pose2 Slam::step(const Scan& s) {
     const Pose2 d = diff_pose(path_[path_.size() - 2], pose_);
     guess = {pose_.x + d.x, pose_.y + d.y, wrap_angle(pose_.theta + d.theta)};
   }
+  const bool every_scan = p_.fine_grid == FineGrid::every_scan;
   if (mini_updated_) {
-    const std::vector<Point2> local = extract_local_map(scan, guess);
-    if (!local.empty()) {
-      coarse_ = occupancy_grid(local, p_.pixel);
-      fine_ = occupancy_grid(local, p_.pixel / 2);
+    local_ = extract_local_map(scan, guess);
+    if (!local_.empty()) {
+      coarse_ = occupancy_grid(local_, p_.pixel);
+      if (!every_scan) fine_ = occupancy_grid(local_, p_.pixel / 2);
     }
   }
   std::vector<float> hits;
   Pose2 pose = fast_match(mini_updated_ ? coarse_ : fine_, scan, guess, p_.match_t, p_.match_r, nullptr);
+  if (every_scan && !local_.empty()) fine_ = occupancy_grid(local_, p_.pixel / 2);
   pose = fast_match(fine_, scan, pose, p_.match_t / 2, p_.match_r / 2, &hits);
 
   const Pose2 dp = diff_pose(last_key_, pose);

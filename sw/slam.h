@@ -39,6 +39,14 @@ namespace sw {
 // bounded_counted: the bounded form's map and counts, computed fast (sw/edt.h).
 enum class EdtKind { naive, bounded, bounded_counted, exact };
 
+// When the fine (pixel / 2) grid is built. key_scans: with the coarse one, after a key
+// scan, as LaserSLAM's main.m does. every_scan: from the same local map before every
+// refinement match, as main.m's commented-out `gridMap = OccuGrid(localMap, pixelSize/2)`
+// in its step 4 would (weihaotobe94/LaserSLAM @ ec0491b0, main.m). The grid is the same
+// one, so the poses are too; only the work differs: the reading Figure 9's 13-to-1
+// transforms and per-scan EDT2 time point to (sim/figure9.h).
+enum class FineGrid { key_scans, every_scan };
+
 struct SlamParams {
   double usable_range = 24;        // m (ReadAScan's cut)
   double border = 1.0;             // m around the scan for the local map
@@ -53,6 +61,7 @@ struct SlamParams {
   std::function<DistanceMap(const BinaryGrid&)> edt_offload;
   double max_jump = 0.5;           // m: a match this far from the motion prior is rejected
   EdtKind edt = EdtKind::bounded;
+  FineGrid fine_grid = FineGrid::key_scans;
   // false: the board's build, which keeps no profile (and the one the mixes are measured on).
   bool counted = true;
 };
@@ -68,9 +77,11 @@ struct LocalGrid {
 // What one SLAM step executed, by function, for the profile (the document's Figure 9).
 struct SlamProfile {
   LoopCounts read_scan, extract_local_map, occupancy_grid, edt, scan_match, map_update;
-  // The part of edt spent on the fine (pixel / 2) grids. Figure 9 names two transforms;
-  // if its euclidean_distance_transform2 is the fine grid's, this is what compares with it.
+  // The part of edt spent on the fine (pixel / 2) grids: Figure 9's
+  // euclidean_distance_transform2, the rest its euclidean_distance_transform (sim/figure9.h).
   LoopCounts edt_fine;
+  // The part of scan_match spent on the fine grids (Figure 9's FastMatch2, beside FastMatch).
+  LoopCounts scan_match_fine;
   uint64_t edt_calls = 0, edt_cells = 0;
 };
 
@@ -106,6 +117,7 @@ class Slam {
   std::vector<Pose2> path_;
   Pose2 pose_{}, last_key_{}, last_odometry_{};
   bool have_map_ = false, mini_updated_ = false;
+  std::vector<Point2> local_;  // the local map of the last key scan, which both grids are built from
   LocalGrid coarse_, fine_;
   SlamProfile profile_;
   std::function<void(const BinaryGrid&, double)> on_grid_;

@@ -77,7 +77,9 @@ TEST(SlamCli, RunIsDeterministicAndComplete) {
   // Co-simulating every scan (SLAM on the A53, each EDT through the DMA to the IP) gives
   // the total the per-grid models give.
   const auto& all = s["accelerator"]["cosim_all_scans"];
-  EXPECT_EQ(all["offloads"].get<uint64_t>(), s["workload"]["edt_calls"].get<uint64_t>());
+  // The IP takes the fine grids (euclidean_distance_transform2's), the A53 the coarse ones.
+  EXPECT_EQ(all["offloads"].get<uint64_t>(), s["workload"]["fine_grid_calls"].get<uint64_t>());
+  EXPECT_LT(all["offloads"].get<uint64_t>(), s["workload"]["edt_calls"].get<uint64_t>());
   EXPECT_NEAR(all["total_s"].get<double>(), s["accelerator"]["total_full_size_s"].get<double>(),
               0.02 * s["accelerator"]["total_full_size_s"].get<double>());
 }
@@ -99,9 +101,9 @@ TEST(SlamCli, AxisFifoIntegrationPaysARegisterAccessAWord) {
   EXPECT_NEAR(co["ip_model_seconds"].get<double>(), co["exact_seconds"].get<double>(), 0.005 * co["exact_seconds"].get<double>());
   EXPECT_GT(co["seconds"].get<double>(), dma["accelerator"]["cosim_offload"]["seconds"].get<double>());
   const auto& all = fifo["accelerator"]["cosim_all_scans"];
-  EXPECT_EQ(all["offloads"].get<uint64_t>(), fifo["workload"]["edt_calls"].get<uint64_t>());
+  EXPECT_EQ(all["offloads"].get<uint64_t>(), fifo["workload"]["fine_grid_calls"].get<uint64_t>());
   // At least every word sent (the grid and its two sizes) at 150 ns more than by DMA.
-  const double words_in = fifo["workload"]["edt_cells"].get<double>() + 2 * all["offloads"].get<double>();
+  const double words_in = fifo["workload"]["fine_grid_cells"].get<double>() + 2 * all["offloads"].get<double>();
   EXPECT_GT(all["total_s"].get<double>(), dma["accelerator"]["cosim_all_scans"]["total_s"].get<double>() + words_in * 150e-9);
   EXPECT_NE(slurp(f / "report.md").find("the AXI4-Stream FIFO by programmed I/O"), std::string::npos);
   // A store-and-forward receive FIFO cannot take a map: refused at the key.

@@ -21,6 +21,12 @@ slam:
   border_m: 1
   max_dist: 10                # the document's maxDist
   edt: bounded                # the document's euclidean_distance_transform2
+  # When the fine grid (euclidean_distance_transform2's, FastMatch2's) is built: every_scan,
+  # before each refinement match (LaserSLAM main.m's commented-out line), or key_scans,
+  # with the coarse grid after a key scan (main.m as it runs). every_scan is the reading
+  # Figure 9's 13-to-1 transforms, 15.3.2's per-scan EDT2 and Table 8's 400 x 400 input
+  # a scan support; REPRODUCTION.md shows both (sim/figure9.h).
+  fine_grid: every_scan
 accelerator:
   integration: axi_dma        # or axis_fifo: the AXI4-Stream FIFO by programmed I/O (15.3.4.2)
   dma_demo_words: 8294400     # 3840 x 2160, PYNQ's DMA demo
