@@ -553,7 +553,16 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
     (*j)["exact_edt_s"] = exact;
     (*j)["total_with_exact_edt_s"] = (*j)["total_s"].get<double>() - (*j)["all_edt_s"].get<double>() + exact;
   }
-  const json other_desktop = profile_on(e.desktop, other_prof), other_kria = profile_on(e.kria, other_prof);
+  // The other reading with the calibrated cpi_scales fitted again under it, to the same
+  // figures (its software totals then equal these), so that its seconds compare.
+  SlamExperiment refit = e;
+  refit.slam.fine_grid = other;
+  for (auto [p, now] : {std::pair<Platform*, double>{&refit.desktop, desktop["total_s"].get<double>()},
+                        {&refit.kria, kria["total_s"].get<double>()}})
+    for (const auto& q : p->params)
+      if (q.key == "ps.cpu.cpi_scale" && !q.calibrated.empty())
+        p->cpu.cpi_scale *= now / profile_on(*p, other_prof)["total_s"].get<double>();
+  const json other_desktop = profile_on(refit.desktop, other_prof), other_kria = profile_on(refit.kria, other_prof);
 
   // The EDT IP on the document's small C/RTL map: a random bitmap of the SLAM's own
   // occupancy density.
@@ -586,7 +595,7 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
   const hls::EdtDirectives table7{8, true};
   const auto all = in_children({[&] { return cosim_all_scans(e, e.slam.fine_grid, log, max_cells, e.directives); },
                                 [&] { return cosim_all_scans(e, e.slam.fine_grid, log, max_cells, table7); },
-                                [&] { return cosim_all_scans(e, other, log, max_cells, e.directives); }});
+                                [&] { return cosim_all_scans(refit, other, log, max_cells, e.directives); }});
   const json& all_scans = all[0];
   const json& all_scans_table7 = all[1];
 
@@ -668,10 +677,10 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
                   {"kria.hw.total_s", doc_method}, {"esp32.edge.total_s", esp32["total_s"]}};
   // Figure 9 row by row under both readings, with what follows from each (figure9.h).
   {
-    auto reading_json = [&](sw::FineGrid g, const sw::SlamProfile& q, const GridTally& t, const json& d, const json& k,
-                            const json& cosim) {
-      json r = figure9_profile({g, q, uint64_t(log.scans.size()), t.fine_calls, t.calls - t.fine_calls, t.fine_words},
-                               models::CpuCost(e.desktop.cpu));
+    auto reading_json = [&](const SlamExperiment& x, const sw::SlamProfile& q, const GridTally& t, const json& d,
+                            const json& k, const json& cosim) {
+      json r = figure9_profile({x.slam.fine_grid, q, uint64_t(log.scans.size()), t.fine_calls, t.calls - t.fine_calls, t.fine_words},
+                               models::CpuCost(x.desktop.cpu));
       r["figures"] = {{"desktop.sw.edt2_share", d["edt2_share"]}, {"desktop.sw.total_s", d["total_s"]},
                       {"kria.sw.total_s", k["total_s"]}, {"kria.sw.edt2_s", k["edt2_s"]}, {"kria.hw.total_s", doc_method_of(k)},
                       {"total_full_size_s", full_size_of(k, t)}, {"cosim_all_scans_s", cosim["total_s"]}};
@@ -679,8 +688,10 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
     };
     json f9;
     f9["default"] = fine_grid_name(e.slam.fine_grid);
-    f9["readings"][fine_grid_name(e.slam.fine_grid)] = reading_json(e.slam.fine_grid, prof, grids, desktop, kria, all_scans);
-    f9["readings"][fine_grid_name(other)] = reading_json(other, other_prof, other_grids, other_desktop, other_kria, all[2]);
+    f9["readings"][fine_grid_name(e.slam.fine_grid)] = reading_json(e, prof, grids, desktop, kria, all_scans);
+    f9["readings"][fine_grid_name(other)] = reading_json(refit, other_prof, other_grids, other_desktop, other_kria, all[2]);
+    f9["readings"][fine_grid_name(other)]["cpi_scale_refitted"] = {{"desktop", refit.desktop.cpu.cpi_scale},
+                                                                   {"kria", refit.kria.cpu.cpi_scale}};
     f9["evidence"] = figure9_evidence(f9["readings"]["key_scans"], f9["readings"]["every_scan"]);
     s["figure9"] = f9;
   }

@@ -39,11 +39,12 @@ ps:
       simd: {value: 4, source: "llvm/llvm-project @ 0084cb34, llvm/lib/Target/AArch64/AArch64SchedA53.td: A53WriteVecD_4 (ASIMD arithmetic)"}
       other: {value: 1, source: "assumed: NOP/hint, one issue slot"}
     cpi_scale:
-      value: 6.0337
+      value: 2.6605
       calibrated: p2.kria.sw.total_s
       note: >-
         cycles spent per summed operation latency on the in-order A53; fitted so the
-        SLAM's 1000 scans take the document's 1303.32 s on the KV260; every other KV260
+        SLAM's 1000 scans take the document's 1303.32 s on the KV260 under the default
+        reading of Figure 9 (slam.fine_grid: every_scan); every other KV260
         time is a prediction. Like the desktop's it is above 1 (see desktop.yaml)
   ddr:
     type: DDR4-2400 x64
