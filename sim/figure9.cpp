@@ -1,6 +1,8 @@
 #include "sim/figure9.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 

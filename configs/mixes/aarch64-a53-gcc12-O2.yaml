@@ -10,7 +10,7 @@ origin:
   flags: "-O2 -std=c++17 -ffp-contract=off -static"
   emulator: "qemu-aarch64 version 7.2.22 (Debian 1:7.2+dfsg-7+deb12u18+b3)"
   tool: "measure/mix_plugin.c (QEMU TCG plugin), measure/mix_probe.cpp, measure/mix_fit.cpp"
-  sources_xxh3: 172dd89aa60c8b33eb972c262b51040f
+  sources_xxh3: 6d596de5ce063ffbaec42cf7558ba8bd
 loops:
   box.box:
     per_iteration: {int_alu: 0.59, branch: 0.188, fadd: 2, fmul: 2, fcvt: 1.011}
@@ -100,25 +100,25 @@ loops:
     per_iteration: {int_alu: 2, branch: 1, load: 1, store: 1}
     fit: {workloads: 5, max_error_pct: 0, uncharged_per_region: 23}
   edt_offload.unpack.cell:
-    per_iteration: {int_alu: 0.2, branch: 0.064, load: 0.125, store: 0.124}
-    fit: {workloads: 5, max_error_pct: 18.44, uncharged_per_region: 819.772}
+    per_iteration: {int_alu: 0.198, branch: 0.063, load: 0.125, store: 0.124}
+    fit: {workloads: 5, max_error_pct: 16.87, uncharged_per_region: 875.925}
   esp32.copy_byte:
     per_iteration: {}
-    fit: {workloads: 7, max_error_pct: 68.52, uncharged_per_region: 0}
+    fit: {workloads: 7, max_error_pct: 68.35, uncharged_per_region: 0}
   esp32.digit:
     per_iteration: {fadd: 1.012, fmul: 1.013, fcvt: 1.013}
-    fit: {workloads: 7, max_error_pct: 68.52}
+    fit: {workloads: 7, max_error_pct: 68.35}
   esp32.scan_byte:
-    per_iteration: {int_alu: 7.996, branch: 2.975, load: 3.067, store: 2.08, fmov: 0.003, simd: 0.006, other: 0.001}
-    fit: {workloads: 7, max_error_pct: 68.52}
+    per_iteration: {int_alu: 8.065, branch: 3.014, load: 3.067, store: 2.079, fmov: 0.003, simd: 0.006, other: 0.001}
+    fit: {workloads: 7, max_error_pct: 68.35}
   esp32.value_done:
-    per_iteration: {int_alu: 19.534, int_mul: 0.028, int_div: 0.007, branch: 10.967, load: 4.621, store: 4.021, fmul: 1.886, fdiv: 1, fmov: 2.079, simd: 2.18, other: 0.17}
+    per_iteration: {int_alu: 19.002, int_mul: 0.028, int_div: 0.007, branch: 10.659, load: 4.609, store: 4.021, fmul: 1.886, fdiv: 1, fmov: 2.079, simd: 2.18, other: 0.17}
     calls: {"operator delete": 0.06}
-    fit: {workloads: 7, max_error_pct: 68.52}
+    fit: {workloads: 7, max_error_pct: 68.35}
   fifo.word:
-    per_iteration: {int_alu: 8.13, branch: 6.301, load: 4.277, store: 1.683, other: 0.003}
+    per_iteration: {int_alu: 8.098, branch: 6.281, load: 4.275, store: 1.682, other: 0.003}
     calls: {"::ProbeRegisters::read32": 0.5, "::ProbeRegisters::write32": 0.5}
-    fit: {workloads: 5, max_error_pct: 69.11, uncharged_per_region: 1664.974}
+    fit: {workloads: 5, max_error_pct: 70.79, uncharged_per_region: 1683.531}
   seg.filter.keep:
     per_iteration: {int_alu: 2.839, branch: 3.001, load: 1.158, store: 3.728}
     fit: {workloads: 12, max_error_pct: 0.17}
@@ -145,94 +145,94 @@ loops:
     per_iteration: {int_alu: 3.008, branch: 2.04, load: 2.983, fadd: 1, fmul: 1, fdiv: 1, fcmp: 1, fcvt: 2, fmov: 0.018}
     fit: {workloads: 12, max_error_pct: 0.17}
   slam.grid.call:
-    per_iteration: {int_alu: 661.97, int_mul: 1, branch: 592.055, load: 247.205, store: 199.693, fadd_d: 6, fmul_d: 1, fdiv_d: 2, fcvt: 2, fmov: 245.603, simd: 6, other: 5.368}
-    calls: {"__brk": 0.188, "__free": 2, "__libc_malloc": 2, "__lround": 2, "__memset_generic": 2, "__sbrk": 0.312, "_int_free": 1.938, "_int_malloc": 2, "alloc_perturb": 0.585, "operator delete": 4, "operator new": 2, "std::_Function_handler::_M_invoke": 1, "sw::Slam::occupancy_grid": 1, "sysmalloc": 0.118, "systrim.constprop.0": 0.062, "unlink_chunk.constprop.0": 1.94}
-    fit: {workloads: 16, max_error_pct: 0.21}
+    per_iteration: {int_alu: 592.086, int_mul: 1, branch: 552.705, load: 228.519, store: 190.424, fadd_d: 6, fmul_d: 1, fdiv_d: 2, fcvt: 2, fmov: 245.603, simd: 6, other: 6.368}
+    calls: {"__free": 2, "__libc_malloc": 2, "__lround": 2, "__memset_generic": 2, "_int_free": 1.938, "_int_malloc": 2, "alloc_perturb": 0.555, "operator delete": 4, "operator new": 2, "std::_Function_handler::_M_invoke": 1, "sw::Slam::occupancy_grid": 1, "unlink_chunk.constprop.0": 1.772}
+    fit: {workloads: 16, max_error_pct: 0.52}
   slam.grid.cell:
     per_iteration: {int_alu: 5.029, int_mul: 1, branch: 1.011, store: 1, fmul: 1, fcvt: 1, fmov: 0.001}
-    fit: {workloads: 16, max_error_pct: 0.21}
+    fit: {workloads: 16, max_error_pct: 0.52}
   slam.grid.point:
-    per_iteration: {int_alu: 4.986, int_mul: 1, branch: 10.095, load: 7, store: 1.002, fadd_d: 2, fdiv_d: 2, fcmp: 4, fcvt: 2, fmov: 0.099}
+    per_iteration: {int_alu: 5.007, int_mul: 1, branch: 10.105, load: 7.006, store: 1.005, fadd_d: 2, fdiv_d: 2, fcmp: 4, fcvt: 2, fmov: 0.099}
     calls: {"__lround": 2}
-    fit: {workloads: 16, max_error_pct: 0.21}
+    fit: {workloads: 16, max_error_pct: 0.52}
   slam.key.add:
-    per_iteration: {int_alu: 11.846, branch: 1.95, load: 18.97, store: 11.997, fadd_d: 2.001, fmul_d: 3.003, fcmp: 0.001, fmov: 0.001, simd: 4.002}
+    per_iteration: {int_alu: 11.792, branch: 1.917, load: 18.945, store: 11.991, fadd_d: 2.001, fmul_d: 3.003, fcmp: 0.001, fmov: 0.001, simd: 4.002}
     calls: {"Eigen::internal::dense_assignment_loop::run": 1, "Eigen::internal::transform_right_product_impl::run": 1}
-    fit: {workloads: 8, max_error_pct: 23.53}
+    fit: {workloads: 8, max_error_pct: 23.63}
   slam.key.call:
-    per_iteration: {int_alu: 505.639, branch: 418.458, load: 437.713, store: 404.177, fadd_d: 5.849, fmul_d: 16.396, fcmp: 1.881, fmov: 9.849, simd: 5.698, other: 0.25}
-    calls: {".isra.0]": 1, "__free": 0.25, "__libc_malloc": 0.25, "__sincos": 1, "_int_free": 0.25, "_int_malloc": 0.25, "alloc_perturb": 0.25, "operator delete": 0.5, "operator new": 0.25, "std::vector::_M_realloc_insert": 0.25, "sw::Slam::add_key_scan": 1, "sw::isometry": 1, "unlink_chunk.constprop.0": 0.125}
-    fit: {workloads: 8, max_error_pct: 23.53}
+    per_iteration: {int_alu: 500.589, branch: 417.439, load: 437.325, store: 405.059, fadd_d: 5.849, fmul_d: 16.396, fcmp: 1.881, fmov: 9.849, simd: 5.698, other: 0.25}
+    calls: {".isra.0]": 1, "__free": 0.25, "__libc_malloc": 0.25, "__sincos": 1, "_int_free": 0.25, "_int_malloc": 0.25, "operator delete": 0.5, "operator new": 0.25, "std::vector::_M_realloc_insert": 0.25, "sw::Slam::add_key_scan": 1, "sw::isometry": 1, "unlink_chunk.constprop.0": 0.375}
+    fit: {workloads: 8, max_error_pct: 23.63}
   slam.key.point:
-    per_iteration: {int_alu: 7.266, branch: 5.215, load: 5.205, store: 3.194, fcmp: 1}
-    fit: {workloads: 8, max_error_pct: 23.53}
+    per_iteration: {int_alu: 7.304, branch: 5.237, load: 5.223, store: 3.198, fcmp: 1}
+    fit: {workloads: 8, max_error_pct: 23.63}
   slam.local.call:
-    per_iteration: {int_alu: 1278.822, branch: 290.594, load: 405.576, store: 159.051, fadd_d: 5.795, fmul_d: 16.178, fmov: 9.708, simd: 8.589, other: 8.313}
-    calls: {".isra.0]": 1, "__free": 9.313, "__libc_malloc": 9.313, "__sincos": 1, "_int_free": 9.313, "_int_malloc": 2.313, "operator delete": 18.626, "operator new": 9.313, "std::vector::_M_realloc_insert": 9.313, "sw::Slam::extract_local_map": 1, "sw::isometry": 1, "unlink_chunk.constprop.0": 5.216}
-    fit: {workloads: 8, max_error_pct: 2.49}
+    per_iteration: {int_alu: 1291.368, branch: 294.97, load: 389.192, store: 138.367, fadd_d: 5.795, fmul_d: 16.178, fmov: 9.708, simd: 8.589, other: 8.313}
+    calls: {".isra.0]": 1, "__free": 9.313, "__libc_malloc": 9.313, "__sincos": 1, "_int_free": 9.313, "_int_malloc": 2.313, "alloc_perturb": 0.324, "operator delete": 18.626, "operator new": 9.313, "std::vector::_M_realloc_insert": 9.313, "sw::Slam::extract_local_map": 1, "sw::isometry": 1, "systrim.constprop.0": 0.125, "unlink_chunk.constprop.0": 3.338}
+    fit: {workloads: 8, max_error_pct: 2.48}
   slam.local.keep:
-    per_iteration: {int_alu: 2.103, branch: 2.593, load: 3.046, store: 2.939, fcmp: 0.655}
-    fit: {workloads: 8, max_error_pct: 2.49}
+    per_iteration: {int_alu: 2.047, branch: 2.574, load: 3.02, store: 2.915, fcmp: 0.655}
+    fit: {workloads: 8, max_error_pct: 2.48}
   slam.local.map:
-    per_iteration: {int_alu: 2.302, branch: 5.37, load: 3.032, store: 0.282, fmul_d: 0.001, fcmp: 3.138}
-    fit: {workloads: 8, max_error_pct: 2.49}
+    per_iteration: {int_alu: 2.35, branch: 5.389, load: 3.049, store: 0.299, fmul_d: 0.001, fcmp: 3.138}
+    fit: {workloads: 8, max_error_pct: 2.48}
   slam.local.scan:
-    per_iteration: {int_alu: 18.214, branch: 8.066, load: 23.548, store: 17.036, fadd_d: 2, fmul_d: 2.999, fcmp: 0.503, simd: 5.999, other: 0.002}
+    per_iteration: {int_alu: 18.211, branch: 8.067, load: 23.594, store: 17.079, fadd_d: 2, fmul_d: 2.999, fcmp: 0.503, simd: 5.999, other: 0.002}
     calls: {"Eigen::internal::dense_assignment_loop::run": 1, "Eigen::internal::transform_right_product_impl::run": 1}
-    fit: {workloads: 8, max_error_pct: 2.49}
+    fit: {workloads: 8, max_error_pct: 2.48}
   slam.match.better:
-    per_iteration: {int_alu: 220.172, branch: 221.451, fadd_d: 0.828, fmul_d: 3.336, fdiv_d: 0.026, fcmp: 0.828, fcvt: 0.012, fmov: 1.779, simd: 2.905, other: 0.172}
-    calls: {"__memmove_sve": 0.411, "std::vector::operator=": 0.468}
-    fit: {workloads: 24, max_error_pct: 0.13}
+    per_iteration: {int_alu: 225.722, branch: 224.871, load: 200.762, fadd_d: 0.828, fmul_d: 3.336, fdiv_d: 0.026, fcmp: 0.828, fcvt: 0.012, fmov: 1.779, simd: 2.905, other: 0.172}
+    calls: {"__memmove_sve": 0.411, "alloc_perturb": 0.055, "std::vector::operator=": 0.468}
+    fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.call:
-    per_iteration: {int_alu: 1355.978, branch: 234.218, load: 3549.609, store: 2003.466, fadd_d: 9.31, fmul_d: 46.533, fdiv_d: 0.93, fcmp: 9.31, fcvt: 1.127, fmov: 17.724, simd: 631.687, other: 0.408}
-    calls: {".isra.0]": 88.765, "__free": 2, "__libc_malloc": 1.994, "_int_free": 2, "_int_malloc": 2.195, "operator delete": 4, "operator new": 1.994, "std::vector::reserve": 2, "sw::Slam::fast_match": 1, "unlink_chunk.constprop.0": 3.297}
-    fit: {workloads: 24, max_error_pct: 0.13}
+    per_iteration: {int_alu: 1281.002, branch: 185.043, load: 1994.986, store: 1991.881, fadd_d: 9.31, fmul_d: 46.533, fdiv_d: 0.93, fcmp: 9.31, fcvt: 1.127, fmov: 17.724, simd: 631.687, other: 0.408}
+    calls: {".isra.0]": 87.765, "__free": 2, "__libc_malloc": 1.994, "_int_free": 2, "_int_malloc": 2.195, "operator delete": 4, "operator new": 1.994, "std::vector::reserve": 2, "sw::Slam::fast_match": 1, "unlink_chunk.constprop.0": 2.741}
+    fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.copy:
-    per_iteration: {int_alu: 0.679, branch: 0.532, store: 0.01, fadd_d: 0.001, fmul_d: 0.003, fcmp: 0.001, other: 0.001}
-    fit: {workloads: 24, max_error_pct: 0.13}
+    per_iteration: {int_alu: 0.681, branch: 0.532, load: 0.583, store: 0.01, fadd_d: 0.001, fmul_d: 0.003, fcmp: 0.001, other: 0.001}
+    fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.inside:
-    per_iteration: {int_alu: 2.761, int_mul: 1, branch: 1.762, load: 2.995, store: 0.994, other: 1}
-    fit: {workloads: 24, max_error_pct: 0.13}
+    per_iteration: {int_alu: 2.762, int_mul: 1, branch: 1.763, load: 3.76, store: 0.994, other: 1}
+    fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.iter:
     per_iteration: {fadd_d: 54.893, fmul_d: 42.538, fcmp: 30.893, fmov: 32.963, simd: 7.607, other: 0.642}
     calls: {"__libc_malloc": 0.064, "__memcpy_sve": 0.063, "__sincos": 3, "operator new": 0.064}
-    fit: {workloads: 24, max_error_pct: 0.13}
+    fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.point:
-    per_iteration: {int_alu: 7.268, branch: 7.263, load: 9.046, store: 4.032, fadd_d: 1, fcvt: 3, fmov: 1, simd: 3.005}
+    per_iteration: {int_alu: 7.267, branch: 7.262, load: 9.283, store: 4.032, fadd_d: 1, fcvt: 3, fmov: 1, simd: 3.005}
     calls: {"__lround": 2}
-    fit: {workloads: 24, max_error_pct: 0.13}
+    fit: {workloads: 24, max_error_pct: 0.19}
   slam.scan.beam:
-    per_iteration: {int_alu: 4.055, branch: 2.015, load: 2.014, fcmp: 1, fcvt: 1}
-    fit: {workloads: 8, max_error_pct: 0.11}
+    per_iteration: {int_alu: 3.983, branch: 1.966, load: 2.004, fcmp: 1, fcvt: 1}
+    fit: {workloads: 8, max_error_pct: 0.09}
   slam.scan.call:
-    per_iteration: {int_alu: 229.637, branch: 124.621, load: 116.43, store: 66.798, fcmp: 1}
+    per_iteration: {int_alu: 256.013, branch: 143.007, load: 120.627, store: 66.026, fcmp: 1}
     calls: {"__free": 1, "__libc_malloc": 1, "_int_free": 1, "_int_malloc": 1, "operator delete": 2, "operator new": 1, "std::vector::reserve": 1, "sw::Slam::read_scan": 1, "unlink_chunk.constprop.0": 2}
-    fit: {workloads: 8, max_error_pct: 0.11}
+    fit: {workloads: 8, max_error_pct: 0.09}
   slam.scan.point:
-    per_iteration: {int_alu: 5.964, branch: 3.99, load: 6.991, store: 5, fcmp: 1, simd: 1}
+    per_iteration: {int_alu: 6.021, branch: 4.028, load: 6.999, store: 5.001, fcmp: 1, simd: 1}
     calls: {".isra.0]": 1}
-    fit: {workloads: 8, max_error_pct: 0.11}
+    fit: {workloads: 8, max_error_pct: 0.09}
   xillybus.kept_point_q16:
-    per_iteration: {int_alu: 14.602, branch: 7.561, load: 7.291, store: 4.178, fcvt: 5.946}
+    per_iteration: {int_alu: 12.382, branch: 9.159, load: 7.48, store: 4.343, fcvt: 5.946}
     calls: {"sw::::qval": 3}
-    fit: {workloads: 7, max_error_pct: 0.28, uncharged_per_region: 7069.579}
+    fit: {workloads: 7, max_error_pct: 0.23, uncharged_per_region: 6964.483}
   xillybus.pack.chunk:
-    per_iteration: {int_alu: 24.088, int_mul: 0.998, branch: 12.46, load: 15.365, store: 1.008, fcvt: 0.002, other: 0.002}
+    per_iteration: {int_alu: 24.569, int_mul: 0.998, branch: 11.998, load: 15.323, store: 0.983, fcvt: 0.002}
     calls: {"::ProbeFiles::account": 2, "::ProbeFiles::write": 1}
-    fit: {workloads: 7, max_error_pct: 0.28}
+    fit: {workloads: 7, max_error_pct: 0.23}
   xillybus.pack.point:
-    per_iteration: {int_alu: 14.457, branch: 11.637, load: 10.781, store: 9.941, fmov: 3.5}
+    per_iteration: {int_alu: 14.718, branch: 12.426, load: 10.865, store: 10.014, fmov: 3.5, other: 0.003}
     calls: {"sw::::fbits": 3.005, "sw::::fval": 1.064}
-    fit: {workloads: 7, max_error_pct: 0.28}
+    fit: {workloads: 7, max_error_pct: 0.23}
   xillybus.pack.point_q16:
-    per_iteration: {int_alu: 28.646, int_mul: 0.001, branch: 18.758, load: 8.885, store: 8.921, fmul_d: 3.004, fcmp: 9.011, fcvt: 9.02, fmov: 8.701}
+    per_iteration: {int_alu: 28.91, int_mul: 0.001, branch: 18.862, load: 8.89, store: 8.924, fmul_d: 3.004, fcmp: 9.011, fcvt: 9.02, fmov: 8.701}
     calls: {"sw::::qbits": 3.004}
-    fit: {workloads: 7, max_error_pct: 0.28}
+    fit: {workloads: 7, max_error_pct: 0.23}
   xillybus.unpack.chunk:
-    per_iteration: {int_alu: 69.142, branch: 31.038, load: 30.459, store: 12.51, fmov: 0.143, other: 2.012}
+    per_iteration: {int_alu: 68.512, branch: 33.184, load: 30.61, store: 12.605, fmov: 0.143, other: 2.029}
     calls: {"::ProbeFiles::account": 2, "::ProbeFiles::read": 1, "__memcpy_sve": 1.012, "__memmove_sve": 1, "sw::::append_words": 1, "sw::::fval": 0.598}
-    fit: {workloads: 7, max_error_pct: 0.28}
+    fit: {workloads: 7, max_error_pct: 0.23}
   xillybus.unpack.word:
-    per_iteration: {int_mul: 0.334, branch: 1.054, load: 1.318, store: 0.604, fmov: 1.084}
-    fit: {workloads: 7, max_error_pct: 0.28}
+    per_iteration: {int_mul: 0.334, branch: 0.228, load: 1.239, store: 0.539, fmov: 1.084}
+    fit: {workloads: 7, max_error_pct: 0.23}

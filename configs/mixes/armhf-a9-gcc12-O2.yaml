@@ -10,7 +10,7 @@ origin:
   flags: "-O2 -std=c++17 -ffp-contract=off -static"
   emulator: "qemu-arm version 7.2.22 (Debian 1:7.2+dfsg-7+deb12u18+b3)"
   tool: "measure/mix_plugin.c (QEMU TCG plugin), measure/mix_probe.cpp, measure/mix_fit.cpp"
-  sources_xxh3: 172dd89aa60c8b33eb972c262b51040f
+  sources_xxh3: 6d596de5ce063ffbaec42cf7558ba8bd
 loops:
   box.box:
     per_iteration: {branch: 0.239, load: 1.656, fadd: 2, fmul: 2, fcvt: 1.011, fmov: 1}
@@ -103,25 +103,25 @@ loops:
     per_iteration: {int_alu: 4, branch: 1, load: 1, store: 1}
     fit: {workloads: 5, max_error_pct: 0, uncharged_per_region: 27}
   edt_offload.unpack.cell:
-    per_iteration: {int_alu: 0.557, branch: 0.135, load: 0.5, store: 0.999}
-    fit: {workloads: 5, max_error_pct: 3.49, uncharged_per_region: 739.216}
+    per_iteration: {int_alu: 0.555, branch: 0.134, load: 0.501, store: 0.999}
+    fit: {workloads: 5, max_error_pct: 12.3, uncharged_per_region: 776.55}
   esp32.copy_byte:
     per_iteration: {}
-    fit: {workloads: 7, max_error_pct: 65.4, uncharged_per_region: 0}
+    fit: {workloads: 7, max_error_pct: 65.63, uncharged_per_region: 0}
   esp32.digit:
-    per_iteration: {fmul: 1.013, fcvt: 1.013, fmov: 3.005}
-    fit: {workloads: 7, max_error_pct: 65.4}
+    per_iteration: {fmul: 1.013, fcvt: 1.013, fmov: 3.003}
+    fit: {workloads: 7, max_error_pct: 65.63}
   esp32.scan_byte:
-    per_iteration: {int_alu: 9.92, branch: 2.988, load: 5.234, store: 3.264, simd: 0.005}
-    fit: {workloads: 7, max_error_pct: 65.4}
+    per_iteration: {int_alu: 9.821, branch: 2.947, load: 5.222, store: 3.255, simd: 0.004}
+    fit: {workloads: 7, max_error_pct: 65.63}
   esp32.value_done:
-    per_iteration: {int_alu: 18.301, int_mul: 0.041, branch: 12.458, load: 4.103, store: 2.743, fadd: 0.001, fmul: 1.886, fdiv: 1, fcmp: 0.004, fmov: 0.963, simd: 0.448, other: 1.936}
+    per_iteration: {int_alu: 19.145, int_mul: 0.041, branch: 12.815, load: 4.199, store: 2.823, fadd: 0.001, fmul: 1.886, fdiv: 1, fcmp: 0.004, fmov: 0.973, simd: 0.469, other: 1.939}
     calls: {"__memcpy_neon": 0.071, "operator delete": 0.06}
-    fit: {workloads: 7, max_error_pct: 65.4}
+    fit: {workloads: 7, max_error_pct: 65.63}
   fifo.word:
-    per_iteration: {int_alu: 6.743, branch: 6.311, load: 4.518, store: 1.866, fmov: 0.002, other: 0.03}
+    per_iteration: {int_alu: 6.718, branch: 6.292, load: 4.518, store: 1.864, fmov: 0.002, other: 0.029}
     calls: {"::ProbeRegisters::read32": 0.5, "::ProbeRegisters::write32": 0.5}
-    fit: {workloads: 5, max_error_pct: 78.38, uncharged_per_region: 1629.854}
+    fit: {workloads: 5, max_error_pct: 75.97, uncharged_per_region: 1606.076}
   seg.filter.keep:
     per_iteration: {branch: 1.538, load: 1.662, store: 3.512}
     fit: {workloads: 12, max_error_pct: 0.18}
@@ -149,94 +149,94 @@ loops:
     per_iteration: {int_alu: 3.653, branch: 1.989, load: 2.999, fadd: 1, fmul: 1, fdiv: 1, fcmp: 2, fcvt: 2, fmov: 2, other: 1.841}
     fit: {workloads: 12, max_error_pct: 0.18}
   slam.grid.call:
-    per_iteration: {int_alu: 761.115, int_mul: 4, branch: 307.161, load: 274.443, store: 178.673, fadd_d: 6, fmul_d: 1, fdiv_d: 2, fmov: 5, other: 41.339}
-    calls: {"__free": 2, "__libc_malloc": 2, "__lround": 2, "_int_free": 1.938, "_int_malloc": 2, "alloc_perturb": 0.429, "malloc_consolidate": 0.375, "memset": 2, "operator delete": 4, "operator new": 2, "std::_Function_handler::_M_invoke": 1, "sw::Slam::occupancy_grid": 1, "unlink_chunk.constprop.0": 2.926}
-    fit: {workloads: 16, max_error_pct: 0.32}
+    per_iteration: {int_alu: 718.177, int_mul: 4, branch: 278.735, load: 266.393, store: 163.007, fadd_d: 6, fmul_d: 1, fdiv_d: 2, fmov: 5, other: 39.695}
+    calls: {"__free": 2, "__libc_malloc": 2, "__lround": 2, "_int_free": 2, "_int_malloc": 2, "alloc_perturb": 0.628, "malloc_consolidate": 0.375, "memset": 2, "operator delete": 4, "operator new": 2, "std::_Function_handler::_M_invoke": 1, "sw::Slam::occupancy_grid": 1, "unlink_chunk.constprop.0": 1.686}
+    fit: {workloads: 16, max_error_pct: 0.4}
   slam.grid.cell:
-    per_iteration: {int_alu: 5.623, int_mul: 1, branch: 1.155, store: 1.624, fmul: 1, fcvt: 1, fmov: 1}
-    fit: {workloads: 16, max_error_pct: 0.32}
+    per_iteration: {int_alu: 5.624, int_mul: 1, branch: 1.156, store: 1.625, fmul: 1, fcvt: 1, fmov: 1}
+    fit: {workloads: 16, max_error_pct: 0.4}
   slam.grid.point:
-    per_iteration: {int_alu: 68.01, int_mul: 3, branch: 10.005, load: 11.003, store: 5.004, fadd_d: 2, fdiv_d: 2, fcmp: 8, fmov: 4, other: 12.002}
+    per_iteration: {int_alu: 68.01, int_mul: 3, branch: 10.007, load: 11.005, store: 5.006, fadd_d: 2, fdiv_d: 2, fcmp: 8, fmov: 4, other: 12.001}
     calls: {"__lround": 2}
-    fit: {workloads: 16, max_error_pct: 0.32}
+    fit: {workloads: 16, max_error_pct: 0.4}
   slam.key.add:
-    per_iteration: {int_alu: 22.704, branch: 3.878, load: 32.928, store: 11.976, fadd_d: 0.001, fmul_d: 9.003, fcmp: 0.003, fmov: 0.005}
+    per_iteration: {int_alu: 22.612, branch: 3.82, load: 32.874, store: 11.946, fadd_d: 0.001, fmul_d: 9.003, fcmp: 0.003, fmov: 0.005}
     calls: {".isra.0]": 3, "Eigen::internal::transform_right_product_impl::run": 1}
-    fit: {workloads: 8, max_error_pct: 24.87}
+    fit: {workloads: 8, max_error_pct: 24.91}
   slam.key.call:
-    per_iteration: {int_alu: 1252.864, int_mul: 0.75, branch: 425.621, load: 461.894, store: 404.998, fadd_d: 7.849, fmul_d: 16.396, fcmp: 4.763, fmov: 6.093, other: 8.625}
-    calls: {".isra.0]": 1, ".udivsi3_skip_div0_test": 0.5, "__aeabi_uidivmod": 0.5, "__free": 0.25, "__libc_memalign": 0.25, "__popcountsi2": 0.25, "__sincos": 1, "_int_free": 0.5, "_int_malloc": 0.25, "_int_memalign": 0.25, "_mid_memalign.constprop.0": 0.25, "alloc_perturb": 0.25, "operator delete": 0.5, "operator new": 0.25, "std::vector::_M_realloc_insert": 0.25, "sw::Slam::add_key_scan": 1, "sw::isometry": 1, "unlink_chunk.constprop.0": 0.375}
-    fit: {workloads: 8, max_error_pct: 24.87}
+    per_iteration: {int_alu: 1231.774, int_mul: 0.5, branch: 411.492, load: 450.727, store: 397.953, fadd_d: 7.849, fmul_d: 16.396, fcmp: 4.763, fmov: 6.093, other: 7.915}
+    calls: {".isra.0]": 1, ".udivsi3_skip_div0_test": 0.25, "__aeabi_uidivmod": 0.25, "__free": 0.25, "__libc_memalign": 0.25, "__popcountsi2": 0.25, "__sincos": 1, "_int_free": 0.5, "_int_malloc": 0.25, "_int_memalign": 0.25, "_mid_memalign.constprop.0": 0.25, "alloc_perturb": 0.25, "operator delete": 0.5, "operator new": 0.25, "std::vector::_M_realloc_insert": 0.25, "sw::Slam::add_key_scan": 1, "sw::isometry": 1, "unlink_chunk.constprop.0": 0.25}
+    fit: {workloads: 8, max_error_pct: 24.91}
   slam.key.point:
-    per_iteration: {int_alu: 14.746, branch: 5.259, load: 5.227, store: 3.207, fcmp: 1.999}
-    fit: {workloads: 8, max_error_pct: 24.87}
+    per_iteration: {int_alu: 14.818, branch: 5.304, load: 5.269, store: 3.231, fcmp: 1.999}
+    fit: {workloads: 8, max_error_pct: 24.91}
   slam.local.call:
-    per_iteration: {int_alu: 4031.297, int_mul: 25.728, branch: 1505.852, load: 1487.457, store: 587.774, fadd_d: 11.708, fmul_d: 16.178, fmov: 7.768, other: 223.866}
-    calls: {".isra.0]": 1, ".udivsi3_skip_div0_test": 16.461, "__aeabi_uidivmod": 16.461, "__free": 9.313, "__libc_memalign": 9.313, "__popcountsi2": 9.313, "__sincos": 1, "_int_free": 20.232, "_int_malloc": 9.313, "_int_memalign": 9.313, "_mid_memalign.constprop.0": 9.313, "malloc_consolidate": 3.968, "operator delete": 18.626, "operator new": 9.313, "std::vector::_M_realloc_insert": 9.313, "sw::Slam::extract_local_map": 1, "sw::isometry": 1, "unlink_chunk.constprop.0": 23.246}
-    fit: {workloads: 8, max_error_pct: 2.48}
+    per_iteration: {int_alu: 3857.527, int_mul: 25.962, branch: 1463.465, load: 1376.942, store: 520.058, fadd_d: 11.708, fmul_d: 16.178, fmov: 7.768, other: 211.424}
+    calls: {".isra.0]": 1, ".udivsi3_skip_div0_test": 16.775, "__aeabi_uidivmod": 16.775, "__free": 9.313, "__libc_memalign": 9.313, "__popcountsi2": 9.313, "__sincos": 1, "_int_free": 18.626, "_int_malloc": 9.313, "_int_memalign": 9.313, "_mid_memalign.constprop.0": 9.313, "alloc_perturb": 1.339, "malloc_consolidate": 4.867, "operator delete": 18.626, "operator new": 9.313, "std::vector::_M_realloc_insert": 9.313, "sw::Slam::extract_local_map": 1, "sw::isometry": 1, "systrim.constprop.0": 0.125, "unlink_chunk.constprop.0": 16.216}
+    fit: {workloads: 8, max_error_pct: 2.2}
   slam.local.keep:
-    per_iteration: {int_alu: 4.98, branch: 2.606, load: 3.017, store: 2.946, fcmp: 1.309, other: 0.017}
-    fit: {workloads: 8, max_error_pct: 2.48}
+    per_iteration: {int_alu: 4.58, branch: 2.414, load: 2.913, store: 2.889, fcmp: 1.309}
+    fit: {workloads: 8, max_error_pct: 2.2}
   slam.local.map:
-    per_iteration: {int_alu: 4.064, int_mul: 0.002, branch: 4.567, load: 2.244, store: 0.316, fmul_d: 0.001, fcmp: 6.275, fmov: 0.001, other: 0.013}
-    fit: {workloads: 8, max_error_pct: 2.48}
+    per_iteration: {int_alu: 4.18, int_mul: 0.002, branch: 4.632, load: 2.282, store: 0.337, fmul_d: 0.001, fcmp: 6.275, fmov: 0.001, other: 0.019}
+    fit: {workloads: 8, max_error_pct: 2.2}
   slam.local.scan:
-    per_iteration: {int_alu: 41.721, int_mul: 0.006, branch: 11.037, load: 38.544, store: 16.145, fmul_d: 8.999, fcmp: 9.008, fmov: 3.998, other: 4.04}
+    per_iteration: {int_alu: 42.366, int_mul: 0.004, branch: 11.341, load: 38.691, store: 16.244, fmul_d: 8.999, fcmp: 9.008, fmov: 3.998, other: 4.059}
     calls: {".isra.0]": 3, "Eigen::internal::transform_right_product_impl::run": 1}
-    fit: {workloads: 8, max_error_pct: 2.48}
+    fit: {workloads: 8, max_error_pct: 2.2}
   slam.match.better:
-    per_iteration: {branch: 167.686, load: 49.793, fadd_d: 0.828, fdiv_d: 0.026, fcmp: 1.656, fcvt: 0.012, fmov: 5.022}
+    per_iteration: {branch: 166.942, load: 117.969, fadd_d: 0.828, fdiv_d: 0.026, fcmp: 1.656, fcvt: 0.012, fmov: 5.144}
     calls: {"__memcpy_neon": 0.468, "memmove": 0.411, "std::vector::operator=": 0.468}
     fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.call:
-    per_iteration: {int_alu: 2292.637, branch: 586.228, load: 4076.899, store: 1690.535, fadd_d: 9.31, fmul_d: 753.243, fdiv_d: 0.93, fcmp: 18.62, fcvt: 3.127, fmov: 68.117}
-    calls: {".isra.0]": 88.765, ".udivsi3_skip_div0_test": 1.526, "__aeabi_d2ulz": 1, "__aeabi_uidivmod": 1.526, "__free": 2, "__libc_malloc": 0.994, "__libc_memalign": 1, "__popcountsi2": 1, "_int_free": 3, "_int_malloc": 2.305, "_int_memalign": 1, "_mid_memalign.constprop.0": 1, "alloc_perturb": 0.158, "malloc_consolidate": 0.85, "operator delete": 4, "operator new": 1.994, "std::vector::reserve": 2, "sw::Slam::fast_match": 1, "unlink_chunk.constprop.0": 4.395}
+    per_iteration: {int_alu: 2269.568, branch: 626.195, load: 4388.116, store: 1894.157, fadd_d: 9.31, fmul_d: 753.243, fdiv_d: 0.93, fcmp: 18.62, fcvt: 3.127, fmov: 67.875}
+    calls: {".isra.0]": 87.765, ".udivsi3_skip_div0_test": 1.599, "__aeabi_d2ulz": 1, "__aeabi_uidivmod": 1.599, "__free": 2, "__libc_malloc": 0.994, "__libc_memalign": 1, "__popcountsi2": 1, "_int_free": 3, "_int_malloc": 2.305, "_int_memalign": 1, "_mid_memalign.constprop.0": 1, "malloc_consolidate": 0.85, "operator delete": 4, "operator new": 1.994, "std::vector::reserve": 2, "sw::Slam::fast_match": 1, "unlink_chunk.constprop.0": 5.062}
     fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.copy:
-    per_iteration: {int_alu: 0.774, int_mul: 0.007, branch: 0.528, load: 0.373, store: 0.37, fadd_d: 0.001, fcmp: 0.001, fmov: 0.006, other: 0.007}
+    per_iteration: {int_alu: 0.777, int_mul: 0.007, branch: 0.531, load: 0.286, store: 0.379, fadd_d: 0.001, fcmp: 0.001, fmov: 0.006, other: 0.008}
     fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.inside:
-    per_iteration: {int_alu: 3.35, int_mul: 1.031, branch: 1.793, load: 3.992, store: 0.994, fmul_d: 0.002, other: 0.031}
+    per_iteration: {int_alu: 3.351, int_mul: 1.031, branch: 1.793, load: 4.989, store: 0.994, fmul_d: 0.002, other: 0.031}
     fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.iter:
-    per_iteration: {int_alu: 497.637, int_mul: 26.081, load: 120.674, fadd_d: 90.893, fcmp: 64.786, fmov: 14.13, other: 62.617}
+    per_iteration: {int_alu: 509.653, int_mul: 26.092, fadd_d: 90.893, fcmp: 64.786, fmov: 10.97, other: 63.149}
     calls: {"__libc_malloc": 0.064, "__sincos": 3, "operator new": 0.064}
     fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.point:
-    per_iteration: {int_alu: 71.646, int_mul: 1.967, branch: 11.229, load: 9.045, store: 7.032, fadd_d: 3, fmul_d: 4.007, fcvt: 1, other: 9.967}
+    per_iteration: {int_alu: 71.645, int_mul: 1.967, branch: 11.229, load: 10.051, store: 7.032, fadd_d: 3, fmul_d: 4.007, fcvt: 1, other: 9.967}
     calls: {"__lround": 2}
     fit: {workloads: 24, max_error_pct: 0.19}
   slam.scan.beam:
-    per_iteration: {int_alu: 5.165, branch: 2.108, load: 2.009, fcmp: 2, fcvt: 1, other: 0.003}
-    fit: {workloads: 8, max_error_pct: 0.26}
+    per_iteration: {int_alu: 4.527, branch: 1.814, load: 1.957, fcmp: 2, fcvt: 1}
+    fit: {workloads: 8, max_error_pct: 0.2}
   slam.scan.call:
-    per_iteration: {int_alu: 305.679, int_mul: 2.27, branch: 102.916, load: 157.046, store: 67.239, fcmp: 2, fmov: 1, other: 16.415}
-    calls: {"__free": 1, "__libc_memalign": 1, "__popcountsi2": 1, "_int_free": 2, "_int_malloc": 1, "_int_memalign": 1, "_mid_memalign.constprop.0": 1, "operator delete": 2, "operator new": 1, "std::vector::reserve": 1, "sw::Slam::read_scan": 1, "unlink_chunk.constprop.0": 1.375}
-    fit: {workloads: 8, max_error_pct: 0.26}
+    per_iteration: {int_alu: 611.054, int_mul: 2.625, branch: 247.326, load: 187.328, store: 66.533, fcmp: 2, fmov: 1, other: 17.494}
+    calls: {".udivsi3_skip_div0_test": 1.625, "__aeabi_uidivmod": 1.625, "__free": 1, "__libc_memalign": 1, "__popcountsi2": 1, "_int_free": 2, "_int_malloc": 1, "_int_memalign": 1, "_mid_memalign.constprop.0": 1, "operator delete": 2, "operator new": 1, "std::vector::reserve": 1, "sw::Slam::read_scan": 1, "unlink_chunk.constprop.0": 1.625}
+    fit: {workloads: 8, max_error_pct: 0.2}
   slam.scan.point:
-    per_iteration: {int_alu: 5.905, branch: 3.932, load: 6.995, store: 4.999, fmul_d: 2, fcmp: 2}
+    per_iteration: {int_alu: 6.289, branch: 4.11, load: 7.022, store: 4.999, fmul_d: 2, fcmp: 2, other: 0.001}
     calls: {".isra.0]": 1}
-    fit: {workloads: 8, max_error_pct: 0.26}
+    fit: {workloads: 8, max_error_pct: 0.2}
   xillybus.kept_point_q16:
-    per_iteration: {int_alu: 15.807, branch: 11.695, load: 12.102, store: 5.132, fcvt: 5.964, other: 0.11}
+    per_iteration: {int_alu: 20.404, branch: 12.82, load: 12.503, store: 6.021, fcvt: 5.964, other: 0.37}
     calls: {"sw::::qval": 3}
-    fit: {workloads: 7, max_error_pct: 0.28, uncharged_per_region: 8374.558}
+    fit: {workloads: 7, max_error_pct: 0.19, uncharged_per_region: 9560.528}
   xillybus.pack.chunk:
-    per_iteration: {int_alu: 20.51, int_mul: 0.995, branch: 9.619, load: 20.283, store: 4.896, fcvt: 0.002, other: 3.049}
+    per_iteration: {int_alu: 19.057, int_mul: 0.995, branch: 9.204, load: 20.069, store: 4.608, fcvt: 0.002, other: 2.96}
     calls: {"::ProbeFiles::account": 2, "::ProbeFiles::write": 1}
-    fit: {workloads: 7, max_error_pct: 0.28}
+    fit: {workloads: 7, max_error_pct: 0.19}
   xillybus.pack.point:
-    per_iteration: {int_alu: 21.733, int_mul: 0.997, branch: 12.417, load: 14.422, store: 12.836, fmov: 0.004, other: 0.048}
+    per_iteration: {int_alu: 21.027, int_mul: 0.997, branch: 11.826, load: 14.225, store: 12.76, fmov: 0.004, other: 0.003}
     calls: {"sw::::fbits": 3.005, "sw::::fval": 1.064}
-    fit: {workloads: 7, max_error_pct: 0.28}
+    fit: {workloads: 7, max_error_pct: 0.19}
   xillybus.pack.point_q16:
-    per_iteration: {int_alu: 68.284, int_mul: 1, branch: 33.522, load: 59.613, store: 23.709, fadd_d: 6.007, fmul_d: 3.004, fcmp: 24.029, fcvt: 6.014, fmov: 6.013, simd: 6.007, other: 2.981}
+    per_iteration: {int_alu: 67.441, int_mul: 1, branch: 33.119, load: 59.504, store: 23.583, fadd_d: 6.007, fmul_d: 3.004, fcmp: 24.029, fcvt: 6.014, fmov: 6.013, simd: 6.007, other: 2.933}
     calls: {"__nearbyint": 3.004, "sw::::qbits": 3.004}
-    fit: {workloads: 7, max_error_pct: 0.28}
+    fit: {workloads: 7, max_error_pct: 0.19}
   xillybus.unpack.chunk:
-    per_iteration: {int_alu: 69.623, branch: 26.255, load: 40.675, store: 14.867, other: 0.953}
+    per_iteration: {int_alu: 72.898, branch: 26.919, load: 41.165, store: 15.62, other: 1.16}
     calls: {"::ProbeFiles::account": 2, "::ProbeFiles::read": 1, "__memcpy_neon": 2.012, "memmove": 1, "sw::::append_words": 1, "sw::::fval": 0.598}
-    fit: {workloads: 7, max_error_pct: 0.28}
+    fit: {workloads: 7, max_error_pct: 0.19}
   xillybus.unpack.word:
-    per_iteration: {int_mul: 0.337, load: 1.097, store: 2.339, fmov: 1.662}
-    fit: {workloads: 7, max_error_pct: 0.28}
+    per_iteration: {int_mul: 0.337, branch: 0.3, load: 1.163, store: 2.268, fmov: 1.662}
+    fit: {workloads: 7, max_error_pct: 0.19}
