@@ -87,13 +87,20 @@ std::string desktop_build_section(const Platform& desktop, const json& default_p
                 "as they are.\n"
               : "\nSome loop of these builds is bound by the DDR: a fit would move its shares too, and the shares "
                 "above are at the default's cpi_scale.\n";
-  md += "\nThe default is -O2, on this evidence: our `sw/` is C++ whose element accesses go through `std::vector` "
-        "and Eigen, and at -O0 each is a call (the -O0 table lists `std::vector::operator[]` and Eigen's "
-        "assignment loops among every inner loop's calls out), where the document's C port indexes its arrays. "
-        "At -O2 those layers compile away, so the -O2 build is the one whose machine code is closest to what "
-        "the C port's would be at either setting. Against it: the -O2 fit asks an out-of-order Zen 3 core for "
-        "several cycles per summed operation latency, the -O0 fit for well under one, which is the more usual "
-        "for such a core. Neither reason comes from the EDT2 share the reading moves.\n";
+  // The other builds' fits, for the counter-evidence.
+  std::string others;
+  for (const auto& r : readings)
+    others += fmt::format("{}{} {:.2f}", others.empty() ? "" : ", ", r["mixes"].get<std::string>(),
+                          cpi * published_total_s / r["total_s"].get<double>());
+  md += fmt::format(
+      "\nThe default is -O2, on this evidence: our `sw/` is C++ whose element accesses go through `std::vector` "
+      "and Eigen, and at -O0 each is a call (the -O0 table lists `std::vector::operator[]` and Eigen's "
+      "assignment loops among every inner loop's calls out), where the document's C port indexes its arrays. "
+      "At -O2 those layers compile away, so the -O2 build is the one whose machine code is closest to what "
+      "the C port's would be at either setting. Against it: the -O2 fit asks an out-of-order Zen 3 core for "
+      "{:.2f} cycles per summed operation latency, where the others ask {}; under one is the more usual for such "
+      "a core. Neither reason comes from the EDT2 share the reading moves.\n",
+      cpi * published_total_s / default_profile["total_s"].get<double>(), others);
   return md;
 }
 
