@@ -48,7 +48,9 @@ std::vector<uint32_t> StreamFifo::receive() {
   if (!cut_through_) {
     while (mmio_.read32(RDFO) == 0) {
     }
-    read_words(words, mmio_.read32(RLR));
+    const uint32_t bytes = mmio_.read32(RLR);
+    words.reserve((bytes + 3) / 4);  // one allocation a packet, not a growth the words do not explain
+    read_words(words, bytes);
   } else {
     uint32_t got = 0;  // bytes of the packet read so far
     for (;;) {
