@@ -9,6 +9,7 @@
 #
 # Chain terms, joined by " + ":
 #   NAME         an OperatorLatency field (bram_read, bram_write, fcmp, sitofp, fptosi, imul, loop, ...)
+#                (bram_write_chained: a store of a read's data or logic's result, in that state)
 #   K*NAME       K of them in sequence
 #   max(A,B,..)  chains in parallel: the longest
 #   inner        the child loop (the entry whose parent is this one): its trip x its predicted
