@@ -35,6 +35,7 @@ INPUT:
       grid[y * kEdtMaxSide + x] = in.read().data != 0;
       run.cycles += S.edt_load;
     }
+  run.cycles += S.loop_exit;  // one loop: HLS flattens the perfect nest
 
 PROCESS:  // with merge, the output loop's body runs in here
   for (int32_t y = 0; y < h; ++y) {
@@ -56,7 +57,9 @@ PROCESS:  // with merge, the output loop's body runs in here
             }
             run.cycles += S.edt_window_cell;
           }
+          run.cycles += S.loop_exit;  // the window row's columns
         }
+        run.cycles += S.loop_exit;  // the window's rows
       }
       const bool occupied = grid[y * kEdtMaxSide + x];
       if (d.merge) {
@@ -67,7 +70,9 @@ PROCESS:  // with merge, the output loop's body runs in here
         run.cycles += occupied ? S.edt_occupied : S.edt_free;
       }
     }
+    run.cycles += S.loop_exit;  // the row's cells
   }
+  run.cycles += S.loop_exit;  // the rows
   if (d.merge) return run;
 
 OUTPUT:
@@ -77,7 +82,9 @@ OUTPUT:
       out.write({distance_bits(squared[y * kEdtMaxSide + x]), y == h - 1 && x == w - 1});
       run.cycles += S.edt_store;
     }
+    run.cycles += S.loop_exit;
   }
+  run.cycles += S.loop_exit;
   return run;
 }
 
@@ -85,15 +92,19 @@ uint64_t edt_cell_cycles(bool occupied, int32_t rows, int32_t cols, EdtDirective
   const Schedule& S = kSchedule;
   if (occupied) return uint64_t(d.merge ? S.edt_merged_occupied : S.edt_occupied);
   const uint64_t groups = uint64_t((cols + d.unroll - 1) / d.unroll);
-  return uint64_t(d.merge ? S.edt_merged_free : S.edt_free) + uint64_t(S.edt_window_row) * uint64_t(rows) +
-         uint64_t(S.edt_window_cell) * uint64_t(rows) * groups;
+  return uint64_t(d.merge ? S.edt_merged_free : S.edt_free) +
+         uint64_t(S.edt_window_row + S.loop_exit) * uint64_t(rows) +  // each row, and its columns' exit
+         uint64_t(S.edt_window_cell) * uint64_t(rows) * groups + uint64_t(S.loop_exit);  // the rows' exit
 }
 
 uint64_t edt_cycles(const uint8_t* cells, int32_t w, int32_t h, EdtDirectives d) {
   const Schedule& S = kSchedule;
   const uint64_t n = uint64_t(w) * uint64_t(h);
-  uint64_t cycles = uint64_t(S.edt_config) + uint64_t(S.edt_load) * n + uint64_t(S.edt_row) * uint64_t(h);
-  if (!d.merge) cycles += uint64_t(S.edt_row) * uint64_t(h) + uint64_t(S.edt_store) * n;
+  // Each of the processing and output loops: its rows, each row's exit from its cells, and
+  // its own exit; the input loop's one exit.
+  const uint64_t rows = uint64_t(S.edt_row + S.loop_exit) * uint64_t(h) + uint64_t(S.loop_exit);
+  uint64_t cycles = uint64_t(S.edt_config) + uint64_t(S.edt_load) * n + uint64_t(S.loop_exit) + rows;
+  if (!d.merge) cycles += rows + uint64_t(S.edt_store) * n;
   for (int32_t y = 0; y < h; ++y) {
     const int32_t rows = std::min(h - 1, y + kEdtMaxDist) - std::max(0, y - kEdtMaxDist) + 1;
     for (int32_t x = 0; x < w; ++x) {

@@ -13,7 +13,8 @@
 #   K*NAME       K of them in sequence
 #   max(A,B,..)  chains in parallel: the longest
 #   inner        the child loop (the entry whose parent is this one): its trip x its predicted
-#                iteration, with the child's minimum in the parent's minimum and likewise the maximum
+#                iteration + loop_exit (its header's failing test, once per execution of the loop),
+#                with the child's minimum in the parent's minimum and likewise the maximum
 #   call:N       a called function's latency as its own report gives it (an input, not a prediction:
 #                the rules have no term for a call)
 # As hls/SCHEDULE.md does for the EDT's window, an integer compare and the select behind it are
@@ -40,9 +41,9 @@ loops:
   reported_iteration: [2, 2]
   reported_latency: [0, 30]
   body: "read A[j] and A[j+1] (both ports), int16 compare, on greater swap them (two writes, both ports)"
-  chain: ["bram_read + bram_write + loop", "bram_read + bram_write + loop"]
-  difference: [-1, -1]
-  why: "the writes are issued in the state the read data arrives in (state 4 holds the loads' second half, the icmp and both stores); a BRAM write at the end of a chain adds no state"
+  chain: ["bram_read + bram_write_chained + loop", "bram_read + bram_write_chained + loop"]
+  difference: [0, 0]
+  why: "agrees: the writes are issued in the state the read data arrives in (state 4 holds the loads' second half, the icmp and both stores), as bram_write_chained counts them"
 - id: bubble_int_outer
   repository: aaron-ev/article-HLS-on-FGPA
   commit: 85683903e9e64743211cf27acb1bd74a60c0a193
@@ -58,8 +59,8 @@ loops:
   reported_latency: [32, 512]
   body: "the inner loop over j < i, nothing else"
   chain: ["inner + loop", "inner + loop"]
-  difference: [1, -14]
-  why: "+1 at both ends is the inner loop's exit test (its header state runs trip + 1 times; state 3 -> 2); -15 at the maximum is the inner loop's -1 a write, 15 times"
+  difference: [0, 0]
+  why: "agrees: the inner loop's exit test (its header state runs trip + 1 times; state 3 -> 2) is the rules' loop_exit"
 - id: bubble_n5_inner
   repository: aaron-ev/article-HLS-on-FGPA
   commit: 977e0147108042d831c8c30ec4bc3637d7ed6862
@@ -74,9 +75,9 @@ loops:
   reported_iteration: [2, 2]
   reported_latency: [0, 8]
   body: "as bubble_int_inner, with 5 elements (a separate synthesis of the same body)"
-  chain: ["bram_read + bram_write + loop", "bram_read + bram_write + loop"]
-  difference: [-1, -1]
-  why: "as bubble_int_inner"
+  chain: ["bram_read + bram_write_chained + loop", "bram_read + bram_write_chained + loop"]
+  difference: [0, 0]
+  why: "agrees, as bubble_int_inner"
 - id: bubble_n5_outer
   repository: aaron-ev/article-HLS-on-FGPA
   commit: 977e0147108042d831c8c30ec4bc3637d7ed6862
@@ -91,8 +92,8 @@ loops:
   reported_latency: [10, 50]
   body: "the inner loop, nothing else"
   chain: ["inner + loop", "inner + loop"]
-  difference: [1, -3]
-  why: "+1 the inner loop's exit test; -4 the inner loop's write, 4 times"
+  difference: [0, 0]
+  why: "agrees: the inner loop's exit test is loop_exit"
 - id: insertion_int_inner
   repository: aaron-ev/article-HLS-on-FGPA
   commit: 85683903e9e64743211cf27acb1bd74a60c0a193
@@ -107,9 +108,9 @@ loops:
   reported_iteration: [2, 2]
   reported_latency: [2, 510]
   body: "read A[j] and A[j+1], int16 compare, on greater swap them (two writes)"
-  chain: ["bram_read + bram_write + loop", "bram_read + bram_write + loop"]
-  difference: [-1, -1]
-  why: "the writes share the state of the read data, as in bubble_int_inner"
+  chain: ["bram_read + bram_write_chained + loop", "bram_read + bram_write_chained + loop"]
+  difference: [0, 0]
+  why: "agrees: the writes share the state of the read data, as in bubble_int_inner"
 - id: insertion_int_outer
   repository: aaron-ev/article-HLS-on-FGPA
   commit: 85683903e9e64743211cf27acb1bd74a60c0a193
@@ -124,8 +125,8 @@ loops:
   reported_latency: [1020, 130560]
   body: "the inner loop, nothing else"
   chain: ["inner + loop", "inner + loop"]
-  difference: [0, -254]
-  why: "+1 the inner loop's exit test, and the inner loop's -1 a write (once at the minimum, 255 times at the maximum)"
+  difference: [0, 0]
+  why: "agrees: the inner loop's exit test is loop_exit"
 - id: selection_int_inner
   repository: aaron-ev/article-HLS-on-FGPA
   commit: 85683903e9e64743211cf27acb1bd74a60c0a193
@@ -157,8 +158,8 @@ loops:
   reported_latency: [1785, 131325]
   body: "read A[i] as the first minimum; the inner loop; swap A[i] with A[index_min] (read both, write both)"
   chain: ["bram_read + inner + bram_read + bram_write + loop", "bram_read + inner + bram_read + bram_write + loop"]
-  difference: [1, 1]
-  why: "the inner loop's exit test (+1: state 4 runs once more, and issues the swap's reads); the swap's read data and first store share state 6, the second store takes state 7, so the swap costs read 1 + write 1 as the rules count it"
+  difference: [0, 0]
+  why: "agrees: the inner loop's exit test is loop_exit (state 4 runs once more, and issues the swap's reads); the swap's read data and first store share state 6, the second store takes state 7, so the swap costs read 1 + write 1 as the rules count it"
 - id: maxheap_int
   repository: aaron-ev/article-HLS-on-FGPA
   commit: 85683903e9e64743211cf27acb1bd74a60c0a193
@@ -173,9 +174,9 @@ loops:
   reported_iteration: [6, 7]
   reported_latency: [0, 1792]
   body: "read A[current], A[left]; compare, select current; read A[current], A[right] at the selected index; compare, select; if current != startA swap A[current] and A[startA] (read both, write both)"
-  chain: ["bram_read + bram_read + loop", "bram_read + bram_read + bram_read + bram_write + loop"]
-  difference: [3, 2]
-  why: "each read whose address is the select just computed waits a state for its issue (states 4 and 6: the load data, icmp and select fill state 3 and 5 to 6.85 ns), +2; the branches rejoin in a state of their own (state 8), +1; the swap's writes share the state of its read data, -1"
+  chain: ["bram_read + bram_read + loop", "bram_read + bram_read + bram_read + bram_write_chained + loop"]
+  difference: [3, 3]
+  why: "each read whose address is the select just computed waits a state for its issue (states 4 and 6: the load data, icmp and select fill state 3 and 5 to 6.85 ns), +2; the branches rejoin in a state of their own (state 8), +1; the swap's writes share the state of its read data (bram_write_chained)"
 - id: heap_int_build
   repository: aaron-ev/article-HLS-on-FGPA
   commit: 85683903e9e64743211cf27acb1bd74a60c0a193
@@ -205,9 +206,9 @@ loops:
   reported_iteration: [6, 1798]
   reported_latency: [1536, 460288]
   body: "swap A[0] and A[i] (read both, write both), then call maxHeapify (latency 1 to 1793)"
-  chain: ["bram_read + bram_write + call:1 + loop", "bram_read + bram_write + call:1793 + loop"]
-  difference: [2, 2]
-  why: "+1 the call's handshake state, as in heap_int_build; +1 not resolved (no schedule report of this function is committed)"
+  chain: ["bram_read + bram_write_chained + call:1 + loop", "bram_read + bram_write_chained + call:1793 + loop"]
+  difference: [3, 3]
+  why: "+1 the call's handshake state, as in heap_int_build; +2 not resolved (no schedule report of this function is committed): with the swap's stores chained into their read data's state, as in maxheap_int, two states are unaccounted for"
 # 32-bit floats in a top-level array argument (an ap_memory port, RAM read latency 1).
 - id: insertion_float_inner
   repository: aaron-ev/article-HLS-on-FGPA
@@ -224,9 +225,9 @@ loops:
   reported_iteration: [3, 3]
   reported_latency: [3, 141]
   body: "read A[j] and A[j+1], float compare (fcmp ogt), on greater swap them (two writes)"
-  chain: ["bram_read + fcmp + bram_write + loop", "bram_read + fcmp + bram_write + loop"]
-  difference: [-1, -1]
-  why: "the fcmp (6.37 ns) cannot chain behind the port's read data, so it takes its own state, as the rules say; the two stores share that state (state 5, 7.74 ns)"
+  chain: ["bram_read + fcmp + bram_write_chained + loop", "bram_read + fcmp + bram_write_chained + loop"]
+  difference: [0, 0]
+  why: "agrees: the fcmp (6.37 ns) cannot chain behind the port's read data, so it takes its own state, as the rules say; the two stores, of the read data, share that state (state 5, 7.74 ns)"
 - id: insertion_float_outer
   repository: aaron-ev/article-HLS-on-FGPA
   commit: ccafb36f22e53fde843dc171a1b05609747c65d1
@@ -242,8 +243,8 @@ loops:
   reported_latency: [235, 6721]
   body: "the inner loop, nothing else"
   chain: ["inner + loop", "inner + loop"]
-  difference: [0, -46]
-  why: "+1 the inner loop's exit test (state 3 -> 2), and the inner loop's -1 a write, once and 47 times"
+  difference: [0, 0]
+  why: "agrees: the inner loop's exit test (state 3 -> 2) is loop_exit"
 - id: selection_float_inner
   repository: aaron-ev/article-HLS-on-FGPA
   commit: ccafb36f22e53fde843dc171a1b05609747c65d1
@@ -277,8 +278,8 @@ loops:
   reported_latency: [846, 18142]
   body: "read A[i] and convert it to unsigned (the first minimum); the inner loop; swap through an unsigned temporary (read A[i] and A[index_min], convert the temporary back to float, two stores)"
   chain: ["bram_read + fptosi + inner + max(bram_read,sitofp) + 2*bram_write + loop", "bram_read + fptosi + inner + max(bram_read,sitofp) + 2*bram_write + loop"]
-  difference: [0, 0]
-  why: "agrees in total, by two errors that cancel. The inner loop's exit-test state (5) also issues the conversion's first stage, so it costs nothing here; the two stores go to the one port in two states (17, 18), where the rules' write = 1 is right"
+  difference: [-1, -1]
+  why: "the inner loop's exit-test state (5) also issues the conversion's first stage, so here it costs nothing where loop_exit counts 1; the two stores go to the one port in two states (17, 18), where the rules' write = 1 is right"
 - id: shell_float
   repository: aaron-ev/article-HLS-on-FGPA
   commit: ccafb36f22e53fde843dc171a1b05609747c65d1
@@ -293,9 +294,9 @@ loops:
   reported_iteration: [5, 5]
   reported_latency: null
   body: "a data-dependent walk (gnome sort) - read A[index] and A[index-1], fcmp oge, then step on or swap the two (read both again, write both) and step back"
-  chain: ["bram_read + fcmp + bram_read + bram_write + loop", "bram_read + fcmp + bram_read + bram_write + loop"]
-  difference: [0, 0]
-  why: "agrees (states 2-6); the second reads start in the fcmp's state, the stores share the state of their data"
+  chain: ["bram_read + fcmp + bram_read + bram_write_chained + loop", "bram_read + fcmp + bram_read + bram_write_chained + loop"]
+  difference: [1, 1]
+  why: "states 2-6: the header (2) computes the index with a select, and the reads it addresses are issued in the next state (3), +1, as maxheap_int's reads behind a select; then the data (4), the fcmp with the second reads' issue (5), and their data with both stores chained (6)"
 - id: maxheap_float
   repository: aaron-ev/article-HLS-on-FGPA
   commit: ccafb36f22e53fde843dc171a1b05609747c65d1
@@ -377,8 +378,8 @@ loops:
   reported_latency: [96, 22656]
   body: "the inner loop, nothing else"
   chain: ["inner + loop", "inner + loop"]
-  difference: [1, 1]
-  why: "the inner loop's exit test (state 3 -> 2)"
+  difference: [0, 0]
+  why: "agrees: the inner loop's exit test (state 3 -> 2) is loop_exit"
 # --- Vivado HLS 2020.1, Zynq-7000 xc7z020-clg400-1, 10 ns: the part and clock of hls/schedule.h ------
 - id: cordic_float
   repository: xupsh/pp4fpgas-cn-hls

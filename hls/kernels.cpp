@@ -105,7 +105,9 @@ CLEAR:
       zcount[c] = 0;
       if (!pipelined) run.cycles += S.og_clear;
     }
-  if (pipelined) run.cycles += pipelined_loop(uint64_t(gw) * uint64_t(gh), S.og_pl_clear_ii, S.og_pl_clear_depth);
+  // The nest is one loop (HLS flattens a perfect nest): one exit.
+  run.cycles += pipelined ? pipelined_loop(uint64_t(gw) * uint64_t(gh), S.og_pl_clear_ii, S.og_pl_clear_depth)
+                          : uint64_t(S.loop_exit);
 
 POINTS:
   for (uint32_t i = 0; i < n; ++i) {
@@ -121,7 +123,7 @@ POINTS:
     zcount[c] = zcount[c] + 1;
     if (!pipelined) run.cycles += D::point_in(S);
   }
-  if (pipelined) run.cycles += pipelined_loop(n, S.og_pl_point_ii, S.og_pl_point_depth);
+  run.cycles += pipelined ? pipelined_loop(n, S.og_pl_point_ii, S.og_pl_point_depth) : uint64_t(S.loop_exit);
 
 CELLS:
   for (int32_t y = 0; y < gh; ++y) {
@@ -137,8 +139,10 @@ CELLS:
       }
       write_u(out, active ? 1u : 0u, y == gh - 1 && x == gw - 1);
     }
+    if (!pipelined) run.cycles += S.loop_exit;  // the row's cells
   }
-  if (pipelined) run.cycles += pipelined_loop(uint64_t(gw) * uint64_t(gh), S.og_pl_cell_ii, S.og_pl_cell_depth);
+  run.cycles += pipelined ? pipelined_loop(uint64_t(gw) * uint64_t(gh), S.og_pl_cell_ii, S.og_pl_cell_depth)
+                          : uint64_t(S.loop_exit);  // the rows
   return run;
 }
 
@@ -163,7 +167,9 @@ GRID:
       grid[y * kMaxGridSide + x] = grid_in.read().data != 0;
       if (!pipelined) run.cycles += S.pf_grid;
     }
-  if (pipelined) run.cycles += pipelined_loop(uint64_t(gw) * uint64_t(gh), S.pf_pl_grid_ii, S.pf_pl_grid_depth);
+  // Flattened, as og's clear: one exit.
+  run.cycles += pipelined ? pipelined_loop(uint64_t(gw) * uint64_t(gh), S.pf_pl_grid_ii, S.pf_pl_grid_depth)
+                          : uint64_t(S.loop_exit);
 
 POINTS:
   uint32_t kept = 0;
@@ -185,7 +191,7 @@ POINTS:
       if (!pipelined) run.cycles += D::dropped(S);
     }
   }
-  if (pipelined) run.cycles += pipelined_loop(n, S.pf_pl_point_ii, S.pf_pl_point_depth);
+  run.cycles += pipelined ? pipelined_loop(n, S.pf_pl_point_ii, S.pf_pl_point_depth) : uint64_t(S.loop_exit);
   write_u(out, kept, true);
   run.cycles += S.pf_trailer;
   return run;
@@ -268,9 +274,12 @@ POINTS:
         ++assigned;
         if (!pipelined) run.cycles += S.bs_assign;
       }
-      if (pipelined) run.cycles += pipelined_loop(uint64_t(rx.hi - rx.lo + 1), S.bs_pl_box_ii, S.bs_pl_box_depth);
+      run.cycles += pipelined ? pipelined_loop(uint64_t(rx.hi - rx.lo + 1), S.bs_pl_box_ii, S.bs_pl_box_depth)
+                              : uint64_t(S.loop_exit);
     }
+    run.cycles += S.loop_exit;  // the rows (never pipelined)
   }
+  run.cycles += S.loop_exit;  // the points (never pipelined)
   write_u(out, assigned, true);
   run.cycles += S.bs_trailer;
   return run;

@@ -21,10 +21,14 @@ struct OperatorLatency {
   int sitofp = 5;
   int fptosi = 1;
   int bram_read = 1;
-  // Not in the table, stated here as assumptions of this derivation:
-  int bram_write = 1;  // one cycle on the BRAM port
-  int stream_io = 1;   // one beat per cycle per AXI4-Stream port
-  int loop = 1;        // the exit-test state of a non-pipelined loop, once per iteration
+  // Not in the table, stated here as assumptions of this derivation, and checked
+  // against real Vivado/Vitis HLS reports in hls/HLS_REPORTS.md:
+  int bram_write = 1;          // a store in a state of its own: after a floating-point core, or behind
+                               // another store on its port
+  int bram_write_chained = 0;  // a store whose data comes from a read or logic in the same state
+  int stream_io = 1;           // one beat per cycle per AXI4-Stream port
+  int loop = 1;                // the header state of a non-pipelined loop, once per iteration
+  int loop_exit = 1;           // the header's failing test: once per execution of a non-pipelined loop
   int imul = 1;        // <=18-bit multiply, one DSP48E1 with its output register
   // The Q16.16 datapath (kernels.h, Datatype::fixed16): a Q16.16 quotient is a 48-bit
   // dividend over a 32-bit divisor, which HLS builds as a sequential divider of 52
@@ -40,6 +44,9 @@ constexpr OperatorLatency kZynq7000At100MHz{};
 
 // Per-iteration latencies of each loop of each kernel (see SCHEDULE.md).
 struct Schedule {
+  // Charged once each time a non-pipelined loop ends (trip x iteration + 1): after the
+  // last iteration its header state runs once more, for the test that fails.
+  int loop_exit;
   // Shared chain: cell/coordinate = fptosi((v / extent + 0.5) * grid), with the
   // range check (u >= 0) in parallel with the fptosi.
   int coord_chain;
@@ -71,13 +78,14 @@ struct Schedule {
 constexpr Schedule derive(const OperatorLatency& L) {
   Schedule s{};
   const int io = L.stream_io;
+  s.loop_exit = L.loop_exit;
   s.coord_chain = L.fdiv + L.fadd + L.fmul + std::max(L.fptosi, L.fcmp);
   // x is read in cycle 0, y in cycle 1 (z in cycle 2, hidden); the y chain starts once
   // y is in, so an iteration waits 2 reads + one chain.
   const int reads_then_chain = 2 * io + s.coord_chain;
 
   s.og_config = 6 * io + L.sitofp;  // thr,width,height,gw,gh,n; then float(gw) || float(gh)
-  s.og_clear = L.bram_write + L.loop;
+  s.og_clear = L.bram_write_chained + L.loop;  // the constants' stores in the loop state
   s.og_point_in = reads_then_chain + L.bram_read + std::max(L.fcmp, L.fadd) + L.bram_write + L.loop;
   s.og_point_out = reads_then_chain + L.loop;
   s.og_row = L.loop;
@@ -98,7 +106,7 @@ constexpr Schedule derive(const OperatorLatency& L) {
   // Cells: no recurrence, one a cycle; the empty-cell branch is flattened into the
   // same slot.
   s.og_pl_clear_ii = 1;
-  s.og_pl_clear_depth = L.bram_write;
+  s.og_pl_clear_depth = 1;  // one stage, its stores
   s.og_pl_point_ii = std::max(3 * io, L.bram_read + L.fadd + L.bram_write);
   s.og_pl_point_depth = reads_then_chain + L.bram_read + std::max(L.fcmp, L.fadd) + L.bram_write;
   s.og_pl_cell_ii = 1;
@@ -124,7 +132,8 @@ constexpr Schedule derive(const OperatorLatency& L) {
   s.fx_coord_chain = L.sdiv48 + L.iadd + L.imul_wide + L.icmp;
   const int fx_reads_then_chain = 2 * io + s.fx_coord_chain;
   s.fx_og_config = 6 * io + 1;
-  s.fx_og_point_in = fx_reads_then_chain + L.bram_read + std::max(L.icmp, L.iadd) + L.bram_write + L.loop;
+  // the integer compare's and add's results are stored in their own state
+  s.fx_og_point_in = fx_reads_then_chain + L.bram_read + std::max(L.icmp, L.iadd) + L.bram_write_chained + L.loop;
   s.fx_og_point_out = fx_reads_then_chain + L.loop;
   s.fx_og_cell_full = L.bram_read + L.sdiv48 + L.iadd + L.icmp + io + L.loop;  // mean = sum / count
   s.fx_pf_config = 5 * io + 1;
@@ -146,10 +155,11 @@ constexpr Schedule derive(const OperatorLatency& L) {
   s.edt_config = 2 * io;                       // width, height
   s.edt_load = io + L.loop;                    // read a cell and store it in the same state
   s.edt_row = L.loop;
-  // A cell's own bit (BRAM read), then: occupied -> 0 into the output array; free -> the
-  // window, then its smallest squared distance into the output array; and the loop.
-  s.edt_occupied = L.bram_read + L.bram_write + L.loop;
-  s.edt_free = L.bram_read + L.bram_write + L.loop;
+  // A cell's own bit (BRAM read), then: occupied -> 0 into the output array in the state
+  // the bit arrives in; free -> the window, then its smallest squared distance into the
+  // output array in the loop state after it; and the loop.
+  s.edt_occupied = L.bram_read + L.bram_write_chained + L.loop;
+  s.edt_free = L.bram_read + L.bram_write_chained + L.loop;
   // The output loop: the array (BRAM read), the square root from a ROM (BRAM read), the
   // write, the loop.
   s.edt_store = L.bram_read + L.bram_read + io + L.loop;

@@ -40,6 +40,7 @@ void EdtIpModel::run() {
       c = take(t) != 0;
       t += uint64_t(S.edt_load) * period_ps_;
     }
+    t += uint64_t(S.loop_exit) * period_ps_;
     const sw::DistanceMap d = sw::edt_exact(g, float(hls::kEdtMaxDist));
     const bool merge = directives_.merge;
     // A beat leaves in the cycle the schedule puts its stream write in: a cell's
@@ -59,15 +60,20 @@ void EdtIpModel::run() {
         if (merge) put(k, cell);
         t += cell * period_ps_;
       }
+      t += uint64_t(S.loop_exit) * period_ps_;
     }
-    if (!merge)
+    t += uint64_t(S.loop_exit) * period_ps_;
+    if (!merge) {
       for (int32_t y = 0; y < h; ++y) {
         t += uint64_t(S.edt_row) * period_ps_;
         for (int32_t x = 0; x < w; ++x) {
           put(size_t(y) * size_t(w) + size_t(x), uint64_t(S.edt_store));
           t += uint64_t(S.edt_store) * period_ps_;
         }
+        t += uint64_t(S.loop_exit) * period_ps_;
       }
+      t += uint64_t(S.loop_exit) * period_ps_;
+    }
     data_moved_.notify(sc_core::SC_ZERO_TIME);
     busy_cycles_ += (t - start) / period_ps_;
     ++runs_;

@@ -28,10 +28,13 @@ module bs_kernel #(
 
   typedef enum logic [3:0] {
     S_CFG, S_CALC, S_RX, S_RY, S_CHAIN, S_ROW, S_A0, S_A1, S_A2, S_A3, S_ALOOP, S_RLOOP,
-    S_PLOOP, S_TRAILER
+    S_PLOOP, S_TRAILER,
+    // A non-pipelined loop's header state once more, for its test that fails: after its
+    // last iteration, before exit_to_q.
+    S_EXIT
   } state_e;
 
-  state_e state_q;
+  state_e state_q, exit_to_q;
   logic [2:0] cfg_idx_q;
   logic [5:0] wait_q;
   logic [31:0] width_q, height_q, boxw_q, boxh_q, step_q, n_q;
@@ -112,6 +115,7 @@ module bs_kernel #(
     logic signed [31:0] id_x, id_y;
     if (!rst_ni) begin
       state_q <= S_CFG;
+      exit_to_q <= S_CFG;
       cfg_idx_q <= '0;
       wait_q <= '0;
       z_have_q <= 1'b0;
@@ -170,7 +174,10 @@ module bs_kernel #(
           ky_q <= fp_to_int(qky) + 1;
           i_q <= '0;
           count_q <= '0;
-          state_q <= (n_q == 0) ? S_TRAILER : S_RX;
+          if (n_q == 0) begin  // the points loop's test fails at once
+            state_q <= S_EXIT;
+            exit_to_q <= S_TRAILER;
+          end else state_q <= S_RX;
         end
         S_RX: if (in_hs) begin px_q <= s_axis_tdata_i; state_q <= S_RY; end
         S_RY: if (in_hs) begin
@@ -210,25 +217,34 @@ module bs_kernel #(
             state_q <= S_A0;
           end else state_q <= S_ALOOP;
         end
+        // Pipelined, this is the box pipeline's exit; else the box loop's state, then its exit.
         S_ALOOP: begin
-          if (xid_q == xhi_q) state_q <= S_RLOOP;
-          else begin
+          if (xid_q == xhi_q) begin
+            state_q <= (PIPELINE != 0) ? S_RLOOP : S_EXIT;
+            exit_to_q <= S_RLOOP;
+          end else begin
             xid_q <= xid_q + 1;
             state_q <= S_A0;
           end
         end
         S_RLOOP: begin
-          if (yid_q == yhi_q) state_q <= S_PLOOP;
-          else begin
+          if (yid_q == yhi_q) begin
+            state_q <= S_EXIT;
+            exit_to_q <= S_PLOOP;
+          end else begin
             yid_q <= yid_q + 1;
             state_q <= S_ROW;
           end
         end
         S_PLOOP: begin
           i_q <= i_q + 1;
-          state_q <= (i_q == n_q - 1) ? S_TRAILER : S_RX;
+          if (i_q == n_q - 1) begin
+            state_q <= S_EXIT;
+            exit_to_q <= S_TRAILER;
+          end else state_q <= S_RX;
         end
         S_TRAILER: if (out_hs) state_q <= S_CFG;
+        S_EXIT: state_q <= exit_to_q;
         default: state_q <= S_CFG;
       endcase
     end

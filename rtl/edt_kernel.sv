@@ -143,11 +143,14 @@ module edt_kernel #(
 
   typedef enum logic [4:0] {
     S_CFG, S_LOAD, S_LLOOP, S_ROW, S_SELF, S_DECIDE, S_WROW, S_WRD, S_WUPD, S_ROM, S_OUT, S_CLOOP,
-    S_PWR,                                // processing: the distance into the output array
-    S_SROW, S_SRD, S_SROM, S_SOUT, S_SLOOP  // the output loop
+    S_SROW, S_SRD, S_SROM, S_SOUT, S_SLOOP,  // the output loop
+    // A loop's header state once more, for its test that fails: after a loop's last
+    // iteration (an inner loop's and then its outer loop's, when both end), before exit_to_q.
+    S_EXIT
   } state_e;
 
-  state_e state_q;
+  state_e state_q, exit_to_q;
+  logic [1:0] exits_q;     // S_EXIT states still to run
   logic cfg_idx_q;
   logic [31:0] w_q, h_q;
   logic [SIDE_LOG2-1:0] x_q, y_q, i_q, j_q, i0_q, i1_q, j1_q;
@@ -219,12 +222,14 @@ module edt_kernel #(
 
   // The output array, one squared distance (below LIMIT, or LIMIT) a cell, written by the
   // processing loop and read by the output loop: one write and one registered read port.
+  // Each store is chained into a state with other work: an occupied cell's 0 into the
+  // state its bit arrives in, a free cell's distance into its loop state.
   if (MERGE == 0) begin : g_output_array
     (* ram_style = "block" *) logic [6:0] mem [CELLS];
     wire [2*SIDE_LOG2-1:0] addr = {y_q, x_q};
     always_ff @(posedge clk_i) begin
-      if ((state_q == S_DECIDE && bit_q) || state_q == S_PWR)
-        mem[addr] <= (state_q == S_PWR) ? best_q[6:0] : 7'd0;
+      if ((state_q == S_DECIDE && bit_q) || state_q == S_CLOOP)
+        mem[addr] <= (state_q == S_CLOOP) ? best_q[6:0] : 7'd0;
       if (state_q == S_SRD) stored_q <= mem[addr];
     end
   end else begin : g_no_output_array
@@ -234,6 +239,15 @@ module edt_kernel #(
   always_comb begin
     bit_q = rd_q[bank_of(32'(x_q))];  // read in S_SELF, used in S_DECIDE
     for (int b = 0; b < UNROLL; b++) hit[b] = in_window_q[b] && rd_q[b];  // read in S_WRD, used in S_WUPD
+  end
+
+  // After a cell: the next one, or its row's cells' exit (and the rows' after the last row).
+  state_e after_cell, after_cell_exit_to;
+  logic [1:0] after_cell_exits;
+  always_comb begin
+    after_cell = last_col ? S_EXIT : S_SELF;
+    after_cell_exits = last_row ? 2'd2 : 2'd1;
+    after_cell_exit_to = !last_row ? S_ROW : (MERGE != 0) ? S_CFG : S_SROW;
   end
 
   always_ff @(posedge clk_i) begin
@@ -256,6 +270,8 @@ module edt_kernel #(
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       state_q <= S_CFG;
+      exit_to_q <= S_CFG;
+      exits_q <= '0;
       cfg_idx_q <= 1'b0;
       {w_q, h_q, out_q} <= '0;
       {x_q, y_q, i_q, j_q, i0_q, i1_q, j1_q} <= '0;
@@ -274,7 +290,11 @@ module edt_kernel #(
         S_LOAD: if (in_hs) state_q <= S_LLOOP;
         S_LLOOP: begin
           {x_q, y_q} <= {next_x, next_y};
-          state_q <= last_cell ? S_ROW : S_LOAD;
+          if (last_cell) begin
+            state_q <= S_EXIT;
+            exits_q <= 2'd1;
+            exit_to_q <= S_ROW;
+          end else state_q <= S_LOAD;
         end
         S_ROW: state_q <= S_SELF;
         S_SELF: state_q <= S_DECIDE;
@@ -282,7 +302,12 @@ module edt_kernel #(
         // window (this state is the first window row's loop state).
         S_DECIDE: begin
           if (bit_q) begin
-            if (out_hs || MERGE == 0) state_q <= S_CLOOP;
+            if (MERGE == 0) begin  // the 0 is stored in this state, which is also the loop's
+              {x_q, y_q} <= {next_x, next_y};
+              state_q <= after_cell;
+              exits_q <= after_cell_exits;
+              exit_to_q <= after_cell_exit_to;
+            end else if (out_hs) state_q <= S_CLOOP;
           end else begin
             best_q <= 8'(LIMIT);
             j_q <= lo(y_q);
@@ -300,11 +325,15 @@ module edt_kernel #(
         S_WRD: state_q <= S_WUPD;  // the bits are read while their squares are formed
         S_WUPD: begin
           if (group_min < {1'b0, best_q}) best_q <= group_min[7:0];
-          if (32'(i_q) + UNROLL > 32'(i1_q)) begin
-            if (j_q == j1_q) state_q <= (MERGE != 0) ? S_ROM : S_PWR;
-            else begin
+          if (32'(i_q) + UNROLL > 32'(i1_q)) begin  // the columns end, and with the last row the rows
+            state_q <= S_EXIT;
+            if (j_q == j1_q) begin
+              exits_q <= 2'd2;
+              exit_to_q <= (MERGE != 0) ? S_ROM : S_CLOOP;
+            end else begin
               j_q <= j_q + 1;
-              state_q <= S_WROW;
+              exits_q <= 2'd1;
+              exit_to_q <= S_WROW;
             end
           end else begin
             i_q <= i_q + SIDE_LOG2'(UNROLL);
@@ -316,10 +345,11 @@ module edt_kernel #(
           state_q <= S_OUT;
         end
         S_OUT: if (out_hs) state_q <= S_CLOOP;
-        S_PWR: state_q <= S_CLOOP;
         S_CLOOP: begin
           {x_q, y_q} <= {next_x, next_y};
-          state_q <= !last_col ? S_SELF : !last_row ? S_ROW : (MERGE != 0) ? S_CFG : S_SROW;
+          state_q <= after_cell;
+          exits_q <= after_cell_exits;
+          exit_to_q <= after_cell_exit_to;
         end
         S_SROW: state_q <= S_SRD;
         S_SRD: state_q <= S_SROM;  // the array's read port
@@ -330,7 +360,16 @@ module edt_kernel #(
         S_SOUT: if (out_hs) state_q <= S_SLOOP;
         S_SLOOP: begin
           {x_q, y_q} <= {next_x, next_y};
-          state_q <= !last_col ? S_SRD : !last_row ? S_SROW : S_CFG;
+          if (!last_col) state_q <= S_SRD;
+          else begin
+            state_q <= S_EXIT;
+            exits_q <= last_row ? 2'd2 : 2'd1;
+            exit_to_q <= !last_row ? S_SROW : S_CFG;
+          end
+        end
+        S_EXIT: begin
+          exits_q <= exits_q - 1;
+          if (exits_q == 2'd1) state_q <= exit_to_q;
         end
         default: state_q <= S_CFG;
       endcase

@@ -36,10 +36,14 @@ module og_kernel #(
   localparam logic [31:0] HIGHEST = FX ? 32'h7fff_ffff : 32'h7f80_0000;  // +inf in float
 
   typedef enum logic [4:0] {
-    S_CFG, S_CVT, S_CLR, S_CLR_LOOP, S_RX, S_RY, S_CHAIN, S_BRAM, S_UPDATE, S_WRITE,
+    S_CFG, S_CVT, S_CLR_LOOP, S_RX, S_RY, S_CHAIN, S_BRAM, S_UPDATE, S_WRITE,
     S_PLOOP, S_ROW, S_CRD, S_CCALC, S_COUT, S_CLOOP,
     // the pipelined loops, each followed by the state that leaves it
-    S_PCLR, S_PCLR_EXIT, S_PPTS, S_PPTS_EXIT, S_PCELLS, S_PCELLS_EXIT
+    S_PCLR, S_PCLR_EXIT, S_PPTS, S_PPTS_EXIT, S_PCELLS, S_PCELLS_EXIT,
+    // A non-pipelined loop's header state once more, for its test that fails: after its
+    // last iteration (and its outer loop's, or the next loop's when it has none), before
+    // exit_to_q.
+    S_EXIT
   } state_e;
   localparam bit PL = PIPELINE != 0;
   // Points: a slot of PT_II cycles (x, y, z read in its first three), the cell's
@@ -47,7 +51,8 @@ module og_kernel #(
   localparam int PT_II = (3 > 1 + L_FADD + 1) ? 3 : 1 + L_FADD + 1;
   localparam int CELL_CHAIN = L_SITOFP + L_FDIV + L_FADD + L_FCMP;
 
-  state_e state_q;
+  state_e state_q, exit_to_q;
+  logic [1:0] exits_q;  // S_EXIT states still to run
   logic [2:0] cfg_idx_q;
   logic [5:0] wait_q;
   logic [31:0] thr_q, width_q, height_q, gw_q, gh_q, n_q, gwf_q, ghf_q;
@@ -130,11 +135,12 @@ module og_kernel #(
   end
 
   always_ff @(posedge clk_i) begin
-    if (state_q == S_CLR || state_q == S_PCLR) begin
+    if (state_q == S_CLR_LOOP || state_q == S_PCLR) begin  // a cell's stores chained into its loop state
       zmin_mem[addr] <= HIGHEST;
       zsum_mem[addr] <= '0;
       zcnt_mem[addr] <= 32'b0;
-    end else if (!PL && state_q == S_WRITE) begin
+    end else if (!PL && (state_q == S_WRITE || (FX && state_q == S_UPDATE && wait_q == 0))) begin
+      // Q16.16: the add's and compare's results stored in their own state
       if (FX ? ($signed(pz_q) < $signed(zmin_rd_q)) : fp_lt(pz_q, zmin_rd_q)) zmin_mem[addr] <= pz_q;
       zsum_mem[addr] <= FX ? zsum_rd_q + ZW'($signed(pz_q)) : ZW'(fp_add(zsum_rd_q[31:0], pz_q));
       zcnt_mem[addr] <= zcnt_rd_q + 1;
@@ -156,6 +162,8 @@ module og_kernel #(
     logic [32:0] cx, cy;
     if (!rst_ni) begin
       state_q <= S_CFG;
+      exit_to_q <= S_CFG;
+      exits_q <= '0;
       cfg_idx_q <= '0;
       wait_q <= '0;
       z_have_q <= 1'b0;
@@ -187,10 +195,9 @@ module og_kernel #(
             gwf_q <= fp_from_int(gw_q);
             ghf_q <= fp_from_int(gh_q);
             {cx_q, cy_q} <= '0;
-            state_q <= PL ? S_PCLR : S_CLR;
+            state_q <= PL ? S_PCLR : S_CLR_LOOP;
           end
         end
-        S_CLR: state_q <= S_CLR_LOOP;
         // --- the pipelined loops (PIPELINE) ---
         S_PCLR: begin  // a cell a cycle
           if (32'(cx_q) == gw_q - 1) begin
@@ -282,15 +289,14 @@ module og_kernel #(
           if (32'(cx_q) == gw_q - 1) begin
             cx_q <= '0;
             cy_q <= cy_q + 1;
-            if (32'(cy_q) == gh_q - 1) begin
+            if (32'(cy_q) == gh_q - 1) begin  // the clear ends; without points the points loop too
               i_q <= '0;
-              state_q <= (n_q == 0) ? S_ROW : S_RX;
+              state_q <= S_EXIT;
+              exits_q <= (n_q == 0) ? 2'd2 : 2'd1;
+              exit_to_q <= (n_q == 0) ? S_ROW : S_RX;
               cy_q <= '0;
-            end else state_q <= S_CLR;
-          end else begin
-            cx_q <= cx_q + 1;
-            state_q <= S_CLR;
-          end
+            end
+          end else cx_q <= cx_q + 1;
         end
         S_RX: if (in_hs) begin px_q <= s_axis_tdata_i; state_q <= S_RY; end
         S_RY: if (in_hs) begin
@@ -310,13 +316,15 @@ module og_kernel #(
           end
         end
         S_BRAM: begin state_q <= S_UPDATE; wait_q <= 6'(L_UPDATE - 1); end
-        S_UPDATE: if (wait_q == 0) state_q <= S_WRITE;
+        S_UPDATE: if (wait_q == 0) state_q <= FX ? S_PLOOP : S_WRITE;
         S_WRITE: state_q <= S_PLOOP;
         S_PLOOP: begin
           i_q <= i_q + 1;
           if (i_q == n_q - 1) begin
             {cx_q, cy_q} <= '0;
-            state_q <= S_ROW;
+            state_q <= S_EXIT;
+            exits_q <= 2'd1;
+            exit_to_q <= S_ROW;
           end else state_q <= S_RX;
         end
         S_ROW: state_q <= S_CRD;
@@ -338,11 +346,18 @@ module og_kernel #(
           if (32'(cx_q) == gw_q - 1) begin
             cx_q <= '0;
             cy_q <= cy_q + 1;
-            state_q <= (32'(cy_q) == gh_q - 1) ? S_CFG : S_ROW;
+            // the row's cells end, and with the last row the rows
+            state_q <= S_EXIT;
+            exits_q <= (32'(cy_q) == gh_q - 1) ? 2'd2 : 2'd1;
+            exit_to_q <= (32'(cy_q) == gh_q - 1) ? S_CFG : S_ROW;
           end else begin
             cx_q <= cx_q + 1;
             state_q <= S_CRD;
           end
+        end
+        S_EXIT: begin
+          exits_q <= exits_q - 1;
+          if (exits_q == 2'd1) state_q <= exit_to_q;
         end
         default: state_q <= S_CFG;
       endcase

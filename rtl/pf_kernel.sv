@@ -39,11 +39,15 @@ module pf_kernel #(
     S_CFG, S_CVT, S_GRID, S_GLOOP, S_RX, S_RY, S_CHAIN, S_BRAM, S_W0, S_W1, S_W2, S_PLOOP,
     S_TRAILER,
     // the pipelined loops, each followed by the state that leaves it
-    S_PGRID, S_PGRID_EXIT, S_PPTS, S_PPTS_EXIT
+    S_PGRID, S_PGRID_EXIT, S_PPTS, S_PPTS_EXIT,
+    // A non-pipelined loop's header state once more, for its test that fails: after its
+    // last iteration (and the points loop's, when there are none), before exit_to_q.
+    S_EXIT
   } state_e;
   localparam bit PL = PIPELINE != 0;
 
-  state_e state_q;
+  state_e state_q, exit_to_q;
+  logic [1:0] exits_q;  // S_EXIT states still to run
   logic [2:0] cfg_idx_q;
   logic [5:0] wait_q;
   logic [31:0] width_q, height_q, gw_q, gh_q, n_q, gwf_q, ghf_q;
@@ -114,6 +118,8 @@ module pf_kernel #(
     logic [32:0] cx, cy;
     if (!rst_ni) begin
       state_q <= S_CFG;
+      exit_to_q <= S_CFG;
+      exits_q <= '0;
       cfg_idx_q <= '0;
       wait_q <= '0;
       z_have_q <= 1'b0;
@@ -210,7 +216,9 @@ module pf_kernel #(
             if (32'(cy_q) == gh_q - 1) begin
               i_q <= '0;
               kept_q <= '0;
-              state_q <= (n_q == 0) ? S_TRAILER : S_RX;
+              state_q <= S_EXIT;
+              exits_q <= (n_q == 0) ? 2'd2 : 2'd1;
+              exit_to_q <= (n_q == 0) ? S_TRAILER : S_RX;
             end else state_q <= S_GRID;
           end else begin
             cx_q <= cx_q + 1;
@@ -242,9 +250,17 @@ module pf_kernel #(
         S_W2: if (out_hs) begin kept_q <= kept_q + 1; state_q <= S_PLOOP; end
         S_PLOOP: begin
           i_q <= i_q + 1;
-          state_q <= (i_q == n_q - 1) ? S_TRAILER : S_RX;
+          if (i_q == n_q - 1) begin
+            state_q <= S_EXIT;
+            exits_q <= 2'd1;
+            exit_to_q <= S_TRAILER;
+          end else state_q <= S_RX;
         end
         S_TRAILER: if (out_hs) state_q <= S_CFG;
+        S_EXIT: begin
+          exits_q <= exits_q - 1;
+          if (exits_q == 2'd1) state_q <= exit_to_q;
+        end
         default: state_q <= S_CFG;
       endcase
     end

@@ -60,18 +60,22 @@ TEST(EdtKernel, RandomStallsOnBothSides) { check(random_grid(30, 20, 0.02, 7), 3
 
 TEST(EdtKernel, CyclesOnTheTenByTenMap) {
   // Free cells of a 10 x 10 map with one occupied cell each search the whole (clipped)
-  // map: 3 + 10 rows + 2 x 100 cells = 213 cycles into the output array; the occupied one
-  // takes 3. The output loop then takes 10 rows + 4 a cell.
+  // map: 2 + 10 rows x (1 + its columns' exit 1) + 2 x 100 cells + the rows' exit 1 = 223
+  // cycles into the output array (its store chained into the loop state); the occupied
+  // one takes 2 (its 0 stored as its bit arrives). Input: 2 a cell and its
+  // loop's exit. Processing and output: 10 rows x (1 + its cells' exit 1) and the rows'
+  // exit, and the output loop's 4 a cell.
   sw::BinaryGrid g{10, 10, std::vector<uint8_t>(100, 0)};
   g.cells[55] = 1;
   hls::axis in, out;
   for (auto b : words(edt_input(g))) in.write(b);
-  EXPECT_EQ(hls::edt(in, out).cycles, 2u + 100u * 2u + 10u * 1u + 99u * 213u + 3u + 10u * 1u + 100u * 4u);
-  // Merged, a free cell's ROM read and write take 4 + 10 + 200 = 214 cycles, with no
-  // output loop: 10 + 400 - 99 = 311 cycles fewer.
+  EXPECT_EQ(hls::edt(in, out).cycles,
+            2u + 100u * 2u + 1u + (10u * 2u + 1u) + 99u * 223u + 2u + (10u * 2u + 1u) + 100u * 4u);
+  // Merged, a free cell's ROM read and write take 4 + 10 x 2 + 200 + 1 = 225 cycles, with
+  // no output loop: 10 x 2 + 1 + 400 - 99 x 2 - 1 = 222 cycles fewer.
   for (auto b : words(edt_input(g))) in.write(b);
   out.drain();
-  EXPECT_EQ(hls::edt(in, out, {1, true}).cycles, 2u + 100u * 2u + 10u * 1u + 99u * 214u + 3u);
+  EXPECT_EQ(hls::edt(in, out, {1, true}).cycles, 2u + 100u * 2u + 1u + (10u * 2u + 1u) + 99u * 225u + 3u);
 }
 
 TEST(EdtKernel, ScheduleFormulaEqualsTheKernelsCount) {

@@ -78,7 +78,9 @@ int operator_cycles(const hls::OperatorLatency& L, const std::string& name) {
   const std::map<std::string, int> table{
       {"fadd", L.fadd},     {"fmul", L.fmul},         {"fdiv", L.fdiv},           {"fcmp", L.fcmp},
       {"sitofp", L.sitofp}, {"fptosi", L.fptosi},     {"bram_read", L.bram_read}, {"bram_write", L.bram_write},
-      {"stream_io", L.stream_io}, {"loop", L.loop},   {"imul", L.imul},           {"sdiv48", L.sdiv48},
+      {"bram_write_chained", L.bram_write_chained},
+      {"stream_io", L.stream_io}, {"loop", L.loop},   {"loop_exit", L.loop_exit}, {"imul", L.imul},
+      {"sdiv48", L.sdiv48},
       {"imul_wide", L.imul_wide}, {"iadd", L.iadd},   {"icmp", L.icmp}};
   const auto it = table.find(name);
   if (it == table.end()) throw std::invalid_argument("unknown chain term '" + name + "'");
@@ -110,7 +112,7 @@ class Predictor {
     if (t.rfind("call:", 0) == 0) return std::stoi(t.substr(5));
     if (t == "inner") {
       for (const auto& child : loops_)
-        if (child.parent == l.id) return child.trip[size_t(end)] * iteration(child, end);
+        if (child.parent == l.id) return child.trip[size_t(end)] * iteration(child, end) + L_.loop_exit;
       throw std::invalid_argument(l.id + " has 'inner' but no loop names it as parent");
     }
     if (std::regex_match(t, m, repeated)) return std::stoi(m[1]) * operator_cycles(L_, m[2]);
@@ -178,24 +180,33 @@ TEST(HlsReports, SomeLoopsAgreeExactlyAndEveryDisagreementIsExplained) {
   EXPECT_GE(agreeing, 4);
 }
 
-// A rule change shows: with a BRAM write that takes no state of its own (bram_write = 0, the
-// reports' store chained into the state of its data), the inner loops that end in such a
-// store agree, where the table's rules are one cycle over.
-TEST(HlsReports, AChainedWriteWouldFitTheLoopsThatEndInAStore) {
+// The corrections show: under the rules before them (every store a state of its own, no
+// state for a loop's exit), the inner loops that end in a store chained into its data's
+// state are one over their reports, and an outer loop around an inner loop without such a
+// store is one under at both ends; the corrected rules agree with each.
+TEST(HlsReports, TheRulesBeforeTheCorrectionsMissTheLoopsTheyFit) {
   const auto loops = load_table();
-  hls::OperatorLatency chained_write = hls::kZynq7000At100MHz;
-  chained_write.bram_write = 0;
-  const Predictor table_rules(loops, hls::kZynq7000At100MHz), changed(loops, chained_write);
+  hls::OperatorLatency before = hls::kZynq7000At100MHz;
+  before.bram_write_chained = before.bram_write;
+  before.loop_exit = 0;
+  const Predictor corrected(loops, hls::kZynq7000At100MHz), uncorrected(loops, before);
   int checked = 0;
   for (const auto& l : loops) {
-    if (l.id != "bubble_int_inner" && l.id != "bubble_n5_inner" && l.id != "insertion_int_inner" &&
-        l.id != "insertion_float_inner")
+    int over = 0;
+    if (l.id == "bubble_int_inner" || l.id == "bubble_n5_inner" || l.id == "insertion_int_inner" ||
+        l.id == "insertion_float_inner")
+      over = 1;
+    else if (l.id == "bubble_float_outer")
+      over = -1;
+    else
       continue;
     ++checked;
-    EXPECT_EQ(table_rules.iteration(l, 0), l.iteration[0] + 1) << l.id;
-    EXPECT_EQ(changed.iteration(l, 0), l.iteration[0]) << l.id;
+    for (int end : {0, 1}) {
+      EXPECT_EQ(uncorrected.iteration(l, end), l.iteration[size_t(end)] + over) << l.id;
+      EXPECT_EQ(corrected.iteration(l, end), l.iteration[size_t(end)]) << l.id;
+    }
   }
-  EXPECT_EQ(checked, 4);
+  EXPECT_EQ(checked, 5);
 }
 
 TEST(HlsReports, UnknownChainTermIsAnError) {
