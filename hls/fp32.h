@@ -24,6 +24,8 @@ inline float fadd(float a, float b) { return ftz(ftz(a) + ftz(b)); }
 inline float fsub(float a, float b) { return ftz(ftz(a) - ftz(b)); }
 inline float fmul(float a, float b) { return ftz(ftz(a) * ftz(b)); }
 inline float fdiv(float a, float b) { return ftz(ftz(a) / ftz(b)); }
+// Correctly rounded, as IEEE requires and rtl/fp32_sqrt.svh computes.
+inline float fsqrt(float a) { return ftz(std::sqrt(ftz(a))); }
 // Ordered comparisons: false when either side is NaN; -0 == +0.
 inline bool flt(float a, float b) { return ftz(a) < ftz(b); }
 inline bool fgt(float a, float b) { return ftz(a) > ftz(b); }

@@ -17,6 +17,11 @@ struct OperatorLatency {
   int fadd = 4;       // fadd / fsub
   int fmul = 3;
   int fdiv = 15;
+  // fsqrt: 15, as a public Vitis HLS design's generated cores list it
+  // (fsqrt_32ns_32ns_32_16_no_dsp_1, LATENCY 15, beside its fdiv_32ns_32ns_32_16_no_dsp_1,
+  // LATENCY 15, and the fadd 4 / fmul 3 / sitofp 5 / fcmp 1 of this table); only the
+  // document-form EDT (hls/edt_doc.h) has one.
+  int fsqrt = 15;
   int fcmp = 1;
   int sitofp = 5;
   int fptosi = 1;
@@ -73,6 +78,11 @@ struct Schedule {
   // (LOOP_MERGE), and the window's rows and iterations
   int edt_config, edt_load, edt_row, edt_occupied, edt_free, edt_store, edt_merged_occupied, edt_merged_free,
       edt_window_row, edt_window_cell;
+  // The EDT as the document's 9.6.2 writes it (hls/edt_doc.h): the search over the whole
+  // grid, a window cell that is occupied (its squared distance against the float
+  // minDist^2), the square root when it improves, and the output loop's cells (no ROM).
+  // Its other loops are the EDT's above.
+  int edt_doc_window_hit, edt_doc_improve, edt_doc_store;
 };
 
 constexpr Schedule derive(const OperatorLatency& L) {
@@ -171,6 +181,16 @@ constexpr Schedule derive(const OperatorLatency& L) {
   // A window cell: its bit (BRAM read) while dx*dx and dy*dy multiply, then the compare
   // and select chained behind them; and the loop.
   s.edt_window_cell = std::max(L.bram_read, L.imul) + L.loop;
+  // The document's form. A search cell's bit (BRAM read) while the integer squared
+  // distance multiplies, as above; a free one then takes the loop state (edt_window_cell).
+  // An occupied one converts the squared distance to float (sitofp, while minDist *
+  // minDist multiplies from the register: max(sitofp 5, fmul 3)), compares (fcmp) and
+  // takes the loop state; if it is smaller, the square root of the converted distance
+  // (fsqrt) comes between the compare and the loop state and becomes minDist.
+  s.edt_doc_window_hit = std::max(L.bram_read, L.imul) + std::max(L.sitofp, L.fmul) + L.fcmp + L.loop;
+  s.edt_doc_improve = L.fsqrt;
+  // The output loop: the float from the array (BRAM read), the write, the loop.
+  s.edt_doc_store = L.bram_read + io + L.loop;
   return s;
 }
 

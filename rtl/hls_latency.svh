@@ -6,6 +6,7 @@
 localparam int L_FADD = 4;       // fadd / fsub
 localparam int L_FMUL = 3;
 localparam int L_FDIV = 15;
+localparam int L_FSQRT = 15;    // fsqrt (the document-form EDT, rtl/edt_doc_kernel.sv)
 localparam int L_FCMP = 1;
 localparam int L_SITOFP = 5;
 localparam int L_FPTOSI = 1;

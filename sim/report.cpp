@@ -1,4 +1,5 @@
 #include "sim/report.h"
+#include "sim/edt_variants.h"
 #include "sim/provenance.h"
 
 #include <unistd.h>
@@ -169,7 +170,7 @@ void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
   StagedDir d(dir);
   const fs::path run = d.path() / "nus2024";
   fs::create_directories(run);
-  const RunResult r = run_slam_experiment(e, o, run.string());
+  RunResult r = run_slam_experiment(e, o, run.string());
   json figures = json::array();
   std::string md = "# Reproduction of the NUS document (Lynthia and Jain, 2023/24): SLAM on the desktop and the KV260\n\n";
   md += "Every simulated value comes from the models: the platforms' cost models charging what the SLAM executed, "
@@ -222,6 +223,7 @@ void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
       fine, 100 * fine / ours_total, (fine / ours_total / pub("p2.desktop.sw.edt2_share") - 1) * 100,
       100 * pub("p2.desktop.sw.edt2_share"), coarse, (coarse / doc_edt - 1) * 100, doc_edt, fine / coarse, doc_edt2 / doc_edt,
       fine_only, pub("p2.kria.hw.total_s"), (fine_only / pub("p2.kria.hw.total_s") - 1) * 100);
+  md += edt_variants_section(e, pub("p2.kria.hls.edt_latency_s"), r.summary);
   md += provenance_section({&e.desktop, &e.kria, &e.esp32}, {"edt.", "slam.", "dma.", "fifo.", "edt_offload.", "esp32."},
                            "configs/published/wave1/nus2024.figures.json", figures);
   md += "\nCalibrated parameters (fitted to the figure named, and only to it):\n\n";

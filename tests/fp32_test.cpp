@@ -1,4 +1,4 @@
-// The RTL float operators (rtl/fp32.svh) against the golden ones (hls/fp32.h), bit for
+// The RTL float operators (rtl/fp32.svh, rtl/fp32_sqrt.svh) against the golden ones (hls/fp32.h), bit for
 // bit, NaNs compared as NaNs: random operands across the whole exponent range, and the
 // special values (zeros, subnormals, infinities, NaN, overflow, cancellation).
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@
 
 namespace {
 
-enum Op { kAdd, kSub, kMul, kDiv, kLt, kFromInt, kToInt };
+enum Op { kAdd, kSub, kMul, kDiv, kLt, kFromInt, kToInt, kSqrt };
 
 class Fp32Ops : public ::testing::Test {
  protected:
@@ -33,12 +33,13 @@ class Fp32Ops : public ::testing::Test {
       case kDiv: return hls::bits(hls::fdiv(x, y));
       case kLt: return hls::flt(x, y);
       case kFromInt: return hls::bits(hls::sitofp(static_cast<int32_t>(a)));
+      case kSqrt: return hls::bits(hls::fsqrt(x));
       default: return static_cast<uint32_t>(hls::fptosi(x));
     }
   }
   void check(Op op, uint32_t a, uint32_t b = 0) {
     const uint32_t r = rtl(op, a, b), g = golden(op, a, b);
-    const bool float_result = op <= kDiv;
+    const bool float_result = op <= kDiv || op == kSqrt;
     if (float_result && std::isnan(hls::from_bits(g))) {
       EXPECT_TRUE(std::isnan(hls::from_bits(r))) << "op " << op << std::hex << " a=" << a << " b=" << b;
       return;
@@ -48,7 +49,7 @@ class Fp32Ops : public ::testing::Test {
   // Results within half an ulp below 2^-126 may round up on one side and flush on the
   // other (hls/fp32.h says why); keep random operands out of that band.
   static bool near_underflow(Op op, uint32_t a, uint32_t b) {
-    if (op > kDiv) return false;
+    if (op > kDiv) return false;  // (a square root is never near underflow)
     const double x = hls::from_bits(a), y = hls::from_bits(b);
     const double exact = op == kAdd ? x + y : op == kSub ? x - y : op == kMul ? x * y : x / y;
     return std::abs(exact) < 1.2e-38 && std::abs(exact) > 1.1e-38;
@@ -78,6 +79,15 @@ TEST_F(Fp32Ops, RandomOperandsAcrossExponents) {
     if (near_underflow(op, a, b)) continue;
     check(op, a, b);
   }
+}
+
+// fp_sqrt: the specials, every integer the document-form EDT can take the root of
+// (squared distances on a 512 x 512 grid), and random operands across the exponents.
+TEST_F(Fp32Ops, SquareRoot) {
+  for (uint32_t a : kSpecials) check(kSqrt, a);
+  for (int32_t v = 0; v <= 2 * 511 * 511; ++v) check(kSqrt, hls::bits(float(v)));
+  std::mt19937_64 rng(11);
+  for (int i = 0; i < 200000; ++i) check(kSqrt, static_cast<uint32_t>(rng()));
 }
 
 TEST_F(Fp32Ops, RandomMetreScaleValues) {
