@@ -1,4 +1,5 @@
 #include "sim/report.h"
+#include "sim/edt_variants.h"
 #include "sim/provenance.h"
 
 #include <unistd.h>
@@ -206,7 +207,7 @@ void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
   StagedDir d(dir);
   const fs::path run = d.path() / "nus2024";
   fs::create_directories(run);
-  const RunResult r = run_slam_experiment(e, o, run.string());
+  RunResult r = run_slam_experiment(e, o, run.string());
   json figures = json::array();
   std::string md = "# Reproduction of the NUS document (Lynthia and Jain, 2023/24): SLAM on the desktop and the KV260\n\n";
   md += "Every simulated value comes from the models: the platforms' cost models charging what the SLAM executed, "
@@ -222,11 +223,14 @@ void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
   if (a.contains("rtl_full_size")) md += rtl_full_size_section(a["rtl_full_size"]);
   // Figure 9 row by row under each reading of its two transforms, and the evidence.
   md += figure9_markdown(r.summary["figure9"]);
-  double published_total = 0;
-  for (const auto& p : published)
-    if (p.id == "p2.desktop.sw.total_s") published_total = p.value;
+  auto pub = [&](const std::string& id) {
+    for (const auto& p : published)
+      if (p.id == id) return p.value;
+    throw std::runtime_error(published_file + " has no " + id);
+  };
   md += desktop_build_section(e.desktop, r.summary["desktop"], r.summary.value("desktop_builds", json::array()),
-                              published_total);
+                              pub("p2.desktop.sw.total_s"));
+  md += edt_variants_section(e, pub("p2.kria.hls.edt_latency_s"), r.summary);
   md += provenance_section({&e.desktop, &e.kria, &e.esp32}, {"edt.", "slam.", "dma.", "fifo.", "edt_offload.", "esp32."},
                            "configs/published/wave1/nus2024.figures.json", figures);
   md += "\nCalibrated parameters (fitted to the figure named, and only to it):\n\n";
