@@ -55,7 +55,8 @@ std::thread stop_on_signal(httplib::Server& server, sigset_t& set) {
 }  // namespace
 
 int run_edge_server(const EdgeServerOptions& o) {
-  sw::LidarGeometry geometry;
+  const sw::LidarGeometry geometry =
+      o.dataset.empty() ? sw::LidarGeometry{} : sw::read_scan_log(o.dataset).geometry;
   sw::SlamParams params;
   params.edt = sw::EdtKind::bounded_counted;  // the bounded EDT's map, computed fast
   sw::Slam slam(geometry, params);
@@ -83,7 +84,10 @@ int run_edge_server(const EdgeServerOptions& o) {
     }
     if (int(ranges.size()) != geometry.beams) {
       res.status = 400;
-      res.set_content(fmt::format("scan {}: {} ranges, expected {}\n", k, ranges.size(), geometry.beams), "text/plain");
+      res.set_content(fmt::format("scan {}: {} ranges, expected {} (the edge server's geometry: {})\n", k,
+                                  ranges.size(), geometry.beams,
+                                  o.dataset.empty() ? "the synthetic museum's; --dataset names another" : o.dataset),
+                      "text/plain");
       return;
     }
     std::lock_guard<std::mutex> lock(mu);
@@ -112,7 +116,8 @@ int run_edge_server(const EdgeServerOptions& o) {
     stopper.join();
     return 2;
   }
-  fmt::print("listening on http://{}:{}/\n", o.bind, port);
+  fmt::print("listening on http://{}:{}/ for scans of {} beams from {:.2f} by {:.4f} deg, up to {} m\n", o.bind, port,
+             geometry.beams, geometry.angle_min * 180 / M_PI, geometry.angle_increment * 180 / M_PI, geometry.range_max);
   std::fflush(stdout);
   if (o.on_listen) o.on_listen(port);
   server.listen_after_bind();

@@ -2,6 +2,10 @@
 //  - `cosim edge-server`: POST /scan?param=N with a scan's text array runs the SLAM step
 //    and answers the pose as JSON. Scans arrive in order; a scan sent again (a client's
 //    retry) gets its pose again without a second step; one out of order gets 409.
+//    The SLAM's sensor model (beam count, angles, range limits) is the geometry of the
+//    data set the LIDAR server serves (--dataset, the same file), or the synthetic
+//    museum's, the document's 1079 beams, when none is named, as the LIDAR server does.
+//    The scans' text carries only ranges, so a scan of another beam count is refused.
 //  - `cosim esp32-client`: the ESP32's loop. For each scan, GET it from the LIDAR server,
 //    POST it to the edge, log "Pose X: ..." / "Pose Y: ..." as the document's Figure 11
 //    shows. Time-outs and retries with back-off; after a lost connection it reports and
@@ -17,6 +21,7 @@ namespace sim {
 struct EdgeServerOptions {
   std::string bind = "127.0.0.1";
   int port = 8081;  // 0: any free port
+  std::string dataset;  // the LIDAR server's data set, for its geometry; empty: the museum's
   std::function<void(int port)> on_listen;  // called once listening (tests, fuzzing)
 };
 int run_edge_server(const EdgeServerOptions& o);

@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <thread>
 
 #include <fmt/format.h>
@@ -24,8 +23,7 @@ std::string scan_as_text(const sw::Scan& s) {
 int run_lidar_server(const LidarServerOptions& o) {
   sw::ScanLog log;
   if (o.dataset.empty()) log = sw::synthetic_museum({}).log;
-  else if (std::filesystem::path(o.dataset).extension() == ".log") log = sw::read_carmen(o.dataset);
-  else log = sw::read_scan_csv(o.dataset);
+  else log = sw::read_scan_log(o.dataset);
   // Every answer is prepared once: serving is then a lookup.
   std::vector<std::string> bodies;
   for (const auto& s : log.scans) bodies.push_back(scan_as_text(s));

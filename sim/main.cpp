@@ -58,6 +58,9 @@ int sc_main(int argc, char** argv) {
   auto* edge_srv = app.add_subcommand("edge-server", "run the SLAM for scans POSTed to /scan?param=N, answer the pose");
   edge_srv->add_option("--port", edge_opts.port, "TCP port (default 8081; 0 picks a free one)")->check(CLI::Range(0, 65535));
   edge_srv->add_option("--bind", edge_opts.bind, "address to listen on (default 127.0.0.1)");
+  edge_srv->add_option("--dataset", edge_opts.dataset,
+                       "the LIDAR server's data set: the SLAM's sensor model is its geometry (default: the synthetic "
+                       "museum's 1079 beams)");
   sim::Esp32ClientOptions esp;
   auto* esp_cli = app.add_subcommand("esp32-client", "the ESP32's loop: scans from the LIDAR server to the edge, poses back");
   esp_cli->add_option("--lidar", esp.lidar, "LIDAR server URL");
