@@ -18,6 +18,7 @@
 #include <httplib.h>
 
 #include "sim/http_guard.h"
+#include "sim/lidar_server.h"
 #include "sw/pointcloud.h"
 
 namespace sim {
@@ -56,7 +57,7 @@ std::thread stop_on_signal(httplib::Server& server, sigset_t& set) {
 
 int run_edge_server(const EdgeServerOptions& o) {
   const sw::LidarGeometry geometry =
-      o.dataset.empty() ? sw::LidarGeometry{} : sw::read_scan_log(o.dataset).geometry;
+      o.dataset.empty() ? sw::LidarGeometry{} : read_dataset(o.dataset).geometry;
   sw::SlamParams params;
   params.edt = sw::EdtKind::bounded_counted;  // the bounded EDT's map, computed fast
   sw::Slam slam(geometry, params);

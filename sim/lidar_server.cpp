@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <thread>
 
 #include <fmt/format.h>
@@ -14,6 +15,10 @@
 
 namespace sim {
 
+sw::ScanLog read_dataset(const std::string& path) {
+  return std::filesystem::path(path).extension() == ".log" ? sw::read_carmen(path) : sw::read_scan_csv(path);
+}
+
 std::string scan_as_text(const sw::Scan& s) {
   std::string out = "[";
   for (size_t i = 0; i < s.ranges.size(); ++i) out += fmt::format("{}{:.2f}", i ? "," : "", s.ranges[i]);
@@ -23,7 +28,7 @@ std::string scan_as_text(const sw::Scan& s) {
 int run_lidar_server(const LidarServerOptions& o) {
   sw::ScanLog log;
   if (o.dataset.empty()) log = sw::synthetic_museum({}).log;
-  else log = sw::read_scan_log(o.dataset);
+  else log = read_dataset(o.dataset);
   // Every answer is prepared once: serving is then a lookup.
   std::vector<std::string> bodies;
   for (const auto& s : log.scans) bodies.push_back(scan_as_text(s));

@@ -20,6 +20,10 @@ struct LidarServerOptions {
   std::function<void(int port)> on_listen;  // called once listening (tests, fuzzing)
 };
 
+// The data set named by --dataset: a CARMEN log when its extension is .log, a CSV of the
+// document's layout otherwise. The LIDAR server serves it; the edge server takes its
+// sensor model from the same file.
+sw::ScanLog read_dataset(const std::string& path);
 // The body the document's server sends for a scan.
 std::string scan_as_text(const sw::Scan& s);
 // Serves until SIGINT or SIGTERM; returns the exit status.

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -228,10 +227,6 @@ ScanLog read_carmen(const std::string& path) {
   Kind& used = robotlaser_lines.scans.empty() ? flaser_lines : robotlaser_lines;
   if (used.scans.empty()) throw InputError(fmt::format("{}: no FLASER or ROBOTLASER1 scans", path));
   return {used.geometry, std::move(used.scans)};
-}
-
-ScanLog read_scan_log(const std::string& path) {
-  return std::filesystem::path(path).extension() == ".log" ? read_carmen(path) : read_scan_csv(path);
 }
 
 }  // namespace sw

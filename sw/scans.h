@@ -61,9 +61,5 @@ ScanLog read_scan_csv(const std::string& path, const LidarGeometry& geometry = {
 // (its FLASER lines, if any, are the same scans in the old format); every laser line of
 // a log must share one geometry. Other messages (ODOM, PARAM, ...) are skipped.
 ScanLog read_carmen(const std::string& path);
-// A data set named on the command line: a CARMEN log when its extension is .log, a CSV of
-// the document's layout otherwise. What `cosim lidar-server --dataset` serves, and where
-// `cosim edge-server --dataset` takes its sensor model from.
-ScanLog read_scan_log(const std::string& path);
 
 }  // namespace sw
