@@ -24,9 +24,12 @@ for t in "${targets[@]}"; do
   # The servers' threads keep their allocations from one input to the next: not a leak.
   [ "$t" = http ] && extra+=(-detect_leaks=0)
   # The sweep constraints' std::regex recurses per character: inputs stay below 4 kB.
+  # -timeout is wall-clock: the first input of http starts both servers (the lidar server
+  # ray-casts the museum) and sweep's first hashes the build's sources; on a loaded shared
+  # machine at nice 19 that took over 20 s with 1 s of CPU, a false "timeout" crash.
   log="build-asan/fuzz/$t.log"
   if ! "build-asan/fuzz_$t" "build-asan/fuzz/corpus/$t" "tests/fuzz/corpus/$t" -max_total_time="$seconds" \
-      -max_len=4096 -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
+      -max_len=4096 -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="build-asan/fuzz/crash-$t-" "${extra[@]}" > "$log" 2>&1; then
     echo "fuzz: $t FAILED; see $log and build-asan/fuzz/crash-$t-*" >&2
     tail -40 "$log" >&2
