@@ -67,7 +67,6 @@ namespace sw {
   X(slam_key_call, "slam.key.call")             /* AddAKeyScan */                        \
   X(slam_key_point, "slam.key.point")           /* a scan point tested */                \
   X(slam_key_add, "slam.key.add")               /* ...added to the map */                \
-  X(slam_key_grow, "slam.key.grow")             /* a map point moved as the map grows */ \
   X(xb_pack_chunk, "xillybus.pack.chunk")       /* a write() of packed points */         \
   X(xb_pack_point, "xillybus.pack.point")                                                \
   X(xb_pack_point_q16, "xillybus.pack.point_q16")                                        \

@@ -212,11 +212,6 @@ std::vector<Point2> Slam::extract_local_map(const std::vector<Point2>& scan, con
 void Slam::add_key_scan(const std::vector<Point2>& scan, const std::vector<float>& hits, const Pose2& pose) {
   // AddAKeyScan.m: the points the map does not explain yet.
   const size_t before = map_.size();
-  // At most one reallocation a key scan, doubling as push_back would, so that moving the
-  // map is a loop over its points that the profile counts (a growth inside push_back
-  // would be a cost no loop count explains).
-  const bool grows = before + scan.size() > map_.capacity();
-  if (grows) map_.reserve(std::max(2 * map_.capacity(), before + scan.size()));
   const Eigen::Isometry2d at = isometry(pose);
   for (size_t i = 0; i < scan.size(); ++i)
     if (hits[i] > 1.1f) map_.push_back(at * scan[i]);
@@ -225,7 +220,6 @@ void Slam::add_key_scan(const std::vector<Point2>& scan, const std::vector<float
     c.add(Loop::slam_key_call);
     c.add(Loop::slam_key_point, scan.size());
     c.add(Loop::slam_key_add, map_.size() - before);
-    if (grows) c.add(Loop::slam_key_grow, before);
   }
 }
 
