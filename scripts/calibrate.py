@@ -8,7 +8,7 @@ nus2024.yaml) gives the published value (configs/published/PAPER.yaml). The figu
 affine in their parameters (a time is a fixed part plus a part scaled by the parameter),
 so a secant step from the current value and one perturbed run lands on the fit; steps
 repeat until the fit, rounded to the four decimals the platforms give, is the value
-already there. The parameters of one
+already there, or its figure is within 0.005 %. The parameters of one
 experiment are solved together, one secant each (their figures hardly depend on each
 other's parameters; the repetition takes up what they do). Values are written with four
 decimals, the precision the platforms give them.
@@ -37,7 +37,7 @@ def calibrations():
     """(file, line index of the value, figure id, value) for each calibrated parameter."""
     found = []
     pdir = "configs/platforms"
-    for name in sorted(os.listdir(pdir)):
+    for name in sorted(n for n in os.listdir(pdir) if n.endswith(".yaml") and not n.startswith(".")):
         path = os.path.join(pdir, name)
         lines = open(path).read().split("\n")
         for i, line in enumerate(lines):
@@ -104,14 +104,19 @@ def main():
                 if slope == 0:
                     sys.exit(f"calibrate: {fid} does not move with its parameter ({path})")
                 step[fid] = float(f"{values[fid] + (target[fid] - figs[fid[3:]]) / slope:.4f}")
+            print(f"calibrate: {paper}: " + ", ".join(f"{fid} {values[fid]:.4f} -> {step[fid]:.4f} "
+                  f"({100 * (figs[fid[3:]] / target[fid] - 1):+.3f} %)" for fid in values), file=sys.stderr)
             # Settled when the fit, at the platforms' precision, is the value already there.
-            settled = all(step[fid] == values[fid] for fid in values)
+            # (or within 0.005 % of its figure: a parameter whose figure another parameter
+            # also moves gets a secant slope that includes the other's share, and creeps).
+            settled = all(step[fid] == values[fid] or abs(figs[fid[3:]] / target[fid] - 1) < 5e-5 for fid in values)
             if check or settled:
                 for path, idx, fid, _ in mine:
                     set_value(path, idx, values[fid])
                 if check and not settled:
                     off += [f"{fid}: {100 * (figs[fid[3:]] / target[fid] - 1):+.3f} %; its parameter would move "
-                            f"{values[fid]:.4f} -> {step[fid]:.4f}" for fid in values if step[fid] != values[fid]]
+                            f"{values[fid]:.4f} -> {step[fid]:.4f}" for fid in values
+                            if step[fid] != values[fid] and abs(figs[fid[3:]] / target[fid] - 1) >= 5e-5]
                 break
             values = step
             for path, idx, fid, _ in mine:

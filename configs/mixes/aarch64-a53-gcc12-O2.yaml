@@ -10,7 +10,7 @@ origin:
   flags: "-O2 -std=c++17 -ffp-contract=off -static"
   emulator: "qemu-aarch64 version 7.2.22 (Debian 1:7.2+dfsg-7+deb12u18+b3)"
   tool: "measure/mix_plugin.c (QEMU TCG plugin), measure/mix_probe.cpp, measure/mix_fit.cpp"
-  sources_xxh3: 6d596de5ce063ffbaec42cf7558ba8bd
+  sources_xxh3: 45d58b6209843dd0f784e3ac8dc0e562
 loops:
   box.box:
     per_iteration: {int_alu: 0.59, branch: 0.188, fadd: 2, fmul: 2, fcvt: 1.011}
@@ -100,25 +100,25 @@ loops:
     per_iteration: {int_alu: 2, branch: 1, load: 1, store: 1}
     fit: {workloads: 5, max_error_pct: 0, uncharged_per_region: 23}
   edt_offload.unpack.cell:
-    per_iteration: {int_alu: 0.198, branch: 0.063, load: 0.125, store: 0.124}
-    fit: {workloads: 5, max_error_pct: 16.87, uncharged_per_region: 875.925}
+    per_iteration: {int_alu: 0.212, branch: 0.071, load: 0.127, store: 0.125}
+    fit: {workloads: 5, max_error_pct: 46.13, uncharged_per_region: 669.862}
   esp32.copy_byte:
     per_iteration: {}
-    fit: {workloads: 7, max_error_pct: 68.35, uncharged_per_region: 0}
+    fit: {workloads: 7, max_error_pct: 68.43, uncharged_per_region: 0}
   esp32.digit:
     per_iteration: {fadd: 1.012, fmul: 1.013, fcvt: 1.013}
-    fit: {workloads: 7, max_error_pct: 68.35}
+    fit: {workloads: 7, max_error_pct: 68.43}
   esp32.scan_byte:
-    per_iteration: {int_alu: 8.065, branch: 3.014, load: 3.067, store: 2.079, fmov: 0.003, simd: 0.006, other: 0.001}
-    fit: {workloads: 7, max_error_pct: 68.35}
+    per_iteration: {int_alu: 8.037, branch: 3, load: 3.061, store: 2.076, fmov: 0.003, simd: 0.006, other: 0.001}
+    fit: {workloads: 7, max_error_pct: 68.43}
   esp32.value_done:
-    per_iteration: {int_alu: 19.002, int_mul: 0.028, int_div: 0.007, branch: 10.659, load: 4.609, store: 4.021, fmul: 1.886, fdiv: 1, fmov: 2.079, simd: 2.18, other: 0.17}
+    per_iteration: {int_alu: 19.221, int_mul: 0.028, int_div: 0.007, branch: 10.767, load: 4.652, store: 4.049, fmul: 1.886, fdiv: 1, fmov: 2.079, simd: 2.18, other: 0.17}
     calls: {"operator delete": 0.06}
-    fit: {workloads: 7, max_error_pct: 68.35}
+    fit: {workloads: 7, max_error_pct: 68.43}
   fifo.word:
-    per_iteration: {int_alu: 8.098, branch: 6.281, load: 4.275, store: 1.682, other: 0.003}
+    per_iteration: {int_alu: 7.547, branch: 6.032, load: 4.024, store: 1.51}
     calls: {"::ProbeRegisters::read32": 0.5, "::ProbeRegisters::write32": 0.5}
-    fit: {workloads: 5, max_error_pct: 70.79, uncharged_per_region: 1683.531}
+    fit: {workloads: 5, max_error_pct: 44.1, uncharged_per_region: 651.18}
   seg.filter.keep:
     per_iteration: {int_alu: 2.839, branch: 3.001, load: 1.158, store: 3.728}
     fit: {workloads: 12, max_error_pct: 0.17}
