@@ -30,7 +30,7 @@ ps:
       simd: {value: 1, source: "llvm/llvm-project @ 008bfca9, llvm/lib/Target/X86/X86ScheduleZnver3.td: WriteVecALU 1"}
       other: {value: 1, source: "assumed: NOP, one issue slot"}
     cpi_scale:
-      value: 2.6740
+      value: 2.6475
       calibrated: p2.desktop.sw.total_s
       note: >-
         cycles spent per summed operation latency; fitted so the SLAM's 1000 scans take

@@ -39,7 +39,7 @@ ps:
       simd: {value: 4, source: "llvm/llvm-project @ 0084cb34, llvm/lib/Target/AArch64/AArch64SchedA53.td: A53WriteVecD_4 (ASIMD arithmetic)"}
       other: {value: 1, source: "assumed: NOP/hint, one issue slot"}
     cpi_scale:
-      value: 2.6833
+      value: 2.6567
       calibrated: p2.kria.sw.total_s
       note: >-
         cycles spent per summed operation latency on the in-order A53; fitted so the
