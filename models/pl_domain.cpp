@@ -20,6 +20,12 @@ bool PlDomain::frozen() const {
   return true;
 }
 
+uint64_t PlDomain::output_pops() const {
+  uint64_t n = 0;
+  for (const AxisFifo* f : outputs_) n += f->popped();
+  return n;
+}
+
 void PlDomain::run() {
   const auto now_ps = [] { return static_cast<uint64_t>(sc_core::sc_time_stamp().value()); };
   for (;;) {
@@ -29,6 +35,7 @@ void PlDomain::run() {
     ++stepped_;
     if (cycle_ % quantum_ != 0 && !frozen()) continue;
     const uint64_t local = cycle_ * period_ps_;
+    const uint64_t popped = output_pops();
     if (local > now_ps()) wait(sc_time(double(local - now_ps()), SC_PS));
     progress.notify(sc_core::SC_ZERO_TIME);
     if (on_progress_ && now_ps() >= next_progress_ps_) {
@@ -36,6 +43,10 @@ void PlDomain::run() {
       next_progress_ps_ = now_ps() + 10'000'000'000ull;  // 10 ms
     }
     if (!frozen()) continue;
+    // The PS side took a beat while the domain waited for its time above: it notified
+    // fifo_changed before the domain listened, and a kernel frozen on that full output
+    // would sleep for ever. (A beat pushed meanwhile is seen below.)
+    if (output_pops() != popped) continue;
     // Sleep until the PS side moves a beat, or the earliest future beat becomes visible.
     // A beat already visible gets a cycle for a kernel to take it; one a frozen kernel
     // still leaves there (its output is full) wakes nothing, or the domain would step a

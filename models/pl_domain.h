@@ -22,6 +22,9 @@ class PlDomain : public sc_core::sc_module {
   void add_kernel(StreamKernel* k) { kernels_.push_back(k); }
   // FIFOs a party outside the domain writes: their future beats set a wake-up time.
   void watch_input(AxisFifo* f) { inputs_.push_back(f); }
+  // FIFOs a party outside the domain drains: a pop while the domain waits for its time to
+  // come, before it listens for fifo_changed again, still unfreezes a kernel stuck on it.
+  void watch_output(AxisFifo* f) { outputs_.push_back(f); }
   uint64_t period_ps() const { return period_ps_; }
   uint64_t cycle() const { return cycle_; }
   // Cycles the domain has stepped its kernels through; it stops stepping when all of them
@@ -39,12 +42,13 @@ class PlDomain : public sc_core::sc_module {
  private:
   void run();
   bool frozen() const;
+  uint64_t output_pops() const;
 
   uint64_t period_ps_;
   uint64_t quantum_;
   uint64_t cycle_ = 0, stepped_ = 0;
   std::vector<StreamKernel*> kernels_;
-  std::vector<AxisFifo*> inputs_;
+  std::vector<AxisFifo*> inputs_, outputs_;
   std::function<void()> on_progress_;
   uint64_t next_progress_ps_ = 0;
   uint64_t moved_when_frozen_ = UINT64_MAX;  // the input FIFOs' beats in and out, last frozen

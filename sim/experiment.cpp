@@ -422,6 +422,7 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
   bs->bind_output(&bs_out);
   for (auto* k : {og.get(), pf.get(), bs.get()}) pl.add_kernel(k);
   for (auto* f : {&og_in, &pf_in, &bs_in_f}) pl.watch_input(f);
+  for (auto* f : {&pf_out, &bs_out}) pl.watch_output(f);
   const sw::XillybusDevices files;
   bus.add_downstream(files.og_in, &og_in);
   bus.add_downstream(files.pf_in, &pf_in);

@@ -293,6 +293,7 @@ json cosim_edt_offload(SlamExperiment e, const sw::BinaryGrid& g, bool rtl, bool
     kernel->bind_output(&from_ip);
     pl->add_kernel(kernel.get());
     pl->watch_input(&to_ip);
+    pl->watch_output(&from_ip);
   } else {
     model = std::make_unique<models::EdtIpModel>("edt_ip", e.kria.pl_clock_hz, to_ip, from_ip, moved, moved, e.directives);
   }

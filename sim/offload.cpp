@@ -182,6 +182,7 @@ RunResult run_offload_experiment(const OffloadExperiment& e, const std::string& 
   kernel->bind_output(&from_kernel);
   pl.add_kernel(kernel.get());
   pl.watch_input(&to_kernel);
+  pl.watch_output(&from_kernel);
   const models::CpuCost cost(p.cpu);
   models::CpuClock clock(cost);
   Split s;

@@ -49,6 +49,14 @@ TEST(Offload, OccupancyGridThroughEach) {
   for (const char* i : {"xillybus", "axis_fifo", "axi_dma", "axi_dma_acp"}) IN_OWN_PROCESS({ check_split("og", i, 3000); });
 }
 
+// An EDT answers only after its whole input, more words than the kernel's 1024-beat output
+// FIFO holds: the kernel freezes on it until the PS drains it. A pop while the PL waited for
+// its own time was once missed, and 4096 words and up through Xillybus ended in a deadlock.
+TEST(Offload, EdtResultsLargerThanTheOutputFifo) {
+  for (const char* i : {"xillybus", "axi_dma"})
+    for (uint64_t words : {4096, 16384}) IN_OWN_PROCESS({ check_split("edt", i, words); });
+}
+
 TEST(Offload, AResultLargerThanTheReceiveFifoIsInfeasible) {
   // 100 x 100 cells answer 10,000 words; the FIFO holds 8188.
   EXPECT_THROW(sim::run_offload_experiment(experiment("edt", "axis_fifo", 10002)), sim::Infeasible);
