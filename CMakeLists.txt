@@ -36,7 +36,11 @@ find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
 # Debian's cpp-httplib is the split build: httplib.h declares, libcpp-httplib.so defines.
-find_library(CPP_HTTPLIB cpp-httplib REQUIRED)
+# The library is built with TLS, zlib and brotli, which change its classes' layouts
+# (httplib::Client has one member more with TLS): every file that includes httplib.h must
+# see the same CPPHTTPLIB_* definitions, which its pkg-config Cflags carry. Without them
+# the library's Client constructor wrote a byte past our 8-byte Client on the stack.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 include_directories(${CMAKE_SOURCE_DIR})
 
@@ -103,7 +107,7 @@ file(GLOB SIM_SOURCES CONFIGURE_DEPENDS sim/*.cpp)
 list(FILTER SIM_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(cosim_sim STATIC ${SIM_SOURCES})
 target_link_libraries(cosim_sim PUBLIC cosim_models yaml-cpp nlohmann_json::nlohmann_json
-                      fmt::fmt Threads::Threads ${CPP_HTTPLIB} xxhash)
+                      fmt::fmt Threads::Threads PkgConfig::HTTPLIB xxhash)
 target_compile_definitions(cosim_sim PUBLIC COSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            COSIM_KERNELGEN="${kernelgen}")
 target_include_directories(cosim_sim PRIVATE /usr/include)  # <stb/stb_image_write.h>, libstb-dev

@@ -1,9 +1,15 @@
 // The cosim binary as a child process, its standard output on a pipe: for the tests that
-// run the servers and the client as real processes on loopback.
+// run the servers and the client as real processes on loopback. A child never outlives
+// its test: one still running when its CosimProcess goes (an ASSERT returned early, say)
+// is killed and reaped, and the kernel kills it should the test process itself die
+// (PR_SET_PDEATHSIG). A child left running would hold ctest's stderr pipe, and ctest
+// would wait for it. Pipes are close-on-exec, so no child holds another's.
 #pragma once
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,11 +27,13 @@ struct CosimProcess {
   // args[0] is the program's name, as argv[0].
   explicit CosimProcess(const std::vector<std::string>& args) {
     int p[2];
-    EXPECT_EQ(::pipe(p), 0);
+    EXPECT_EQ(::pipe2(p, O_CLOEXEC), 0);
+    const pid_t parent = ::getpid();
     pid = ::fork();
     if (pid == 0) {
-      ::dup2(p[1], 1);
-      ::close(p[0]);
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) ::_exit(127);  // the test died before the line above
+      ::dup2(p[1], 1);  // the copy is not close-on-exec
       std::vector<char*> argv;
       for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
       argv.push_back(nullptr);
@@ -34,6 +42,15 @@ struct CosimProcess {
     }
     ::close(p[1]);
     out = ::fdopen(p[0], "r");
+  }
+  CosimProcess(const CosimProcess&) = delete;
+  CosimProcess& operator=(const CosimProcess&) = delete;
+  ~CosimProcess() {
+    if (pid > 0) {
+      ::kill(pid, SIGKILL);
+      wait();
+    }
+    if (out) std::fclose(out);
   }
   int port() {  // from its "listening on http://127.0.0.1:PORT/" line
     char line[256] = {0};
@@ -49,13 +66,16 @@ struct CosimProcess {
     return s;
   }
   int stop() {
-    ::kill(pid, SIGTERM);
+    if (pid > 0) ::kill(pid, SIGTERM);
     return wait();
   }
+  // Its exit status, or -1 if a signal ended it; once reaped, it is not killed at the end.
   int wait() {
+    if (pid <= 0) return -1;  // never started, or reaped already
     int status = 0;
-    ::waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const pid_t reaped = ::waitpid(pid, &status, 0);
+    pid = -1;
+    return reaped > 0 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 };
 

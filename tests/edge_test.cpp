@@ -1,15 +1,20 @@
 // ESP32 + edge end to end: the LIDAR server, the edge server and the ESP32 client as three
 // real processes on loopback; 50 scans; every pose equal to running the SLAM directly on
 // the same scans (after their trip through the text format). Then the LIDAR server is
-// killed mid-run and restarted: the client reports it, resumes, and loses no pose.
+// killed mid-run and restarted: the client reports it, resumes, and loses no pose. A
+// CARMEN log of 361 beams through the same three processes: the edge's SLAM takes the
+// log's geometry (--dataset), and refuses its scans without it.
 #include <gtest/gtest.h>
 
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -22,13 +27,17 @@
 #include "sw/museum.h"
 #include "sw/slam.h"
 
+// After sw/slam.h: httplib brings glibc's <resolv.h>, whose _res macro breaks Eigen's headers.
+// (This test's to_plain is how the CPPHTTPLIB_* mismatch with Debian's libcpp-httplib was
+// found: the library's Client constructor zeroed the low byte of the next local's pid.)
+#include <httplib.h>
+
 namespace {
 
 using Process = testing_support::CosimProcess;
 
 // The poses the SLAM gives run directly on the first n scans, as the edge receives them.
-std::vector<std::string> direct_poses(int n) {
-  const auto log = sw::synthetic_museum({}).log;
+std::vector<std::string> direct_poses(int n, const sw::ScanLog& log = sw::synthetic_museum({}).log) {
   sw::SlamParams p;
   p.edt = sw::EdtKind::bounded_counted;
   sw::Slam slam(log.geometry, p);
@@ -42,7 +51,62 @@ std::vector<std::string> direct_poses(int n) {
   return out;
 }
 
+// A CARMEN FLASER line of scan s (the log's reference pose as its odometry too).
+std::string flaser_line(const sw::Scan& s) {
+  std::string l = fmt::format("FLASER {}", s.ranges.size());
+  for (float r : s.ranges) l += fmt::format(" {:.2f}", r);  // as the LIDAR server sends them
+  const std::string pose = fmt::format("{:.6f} {:.6f} {:.6f}", s.pose.x, s.pose.y, s.pose.theta);
+  return l + fmt::format(" {} {} {:.3f} edge-test {:.3f}\n", pose, pose, s.timestamp, s.timestamp);
+}
+
 }  // namespace
+
+TEST(Edge, ScansOfTheServedLogsGeometryGiveTheDirectPoses) {
+  // CARMEN's FLASER geometry for 361 beams: the half circle from -90 degrees in 0.5 degree
+  // steps, no return at 81 m. The museum ray-cast in it, written as a log.
+  const sw::LidarGeometry half_circle{361, -M_PI / 2, M_PI / 360, 0.0, 81.0};
+  sw::MuseumParams mp;
+  mp.scans = 30;
+  const auto museum = sw::synthetic_museum(mp, half_circle).log;
+  const auto path = std::filesystem::temp_directory_path() / fmt::format("edge-test-{}.log", ::getpid());
+  {
+    std::ofstream f(path);
+    for (const auto& s : museum.scans) f << flaser_line(s);
+  }
+  // The same scans as the edge gets them, so the direct poses use the geometry above.
+  sw::ScanLog sent = museum;
+  for (auto& s : sent.scans) {
+    s.has_pose = s.has_odometry = false;
+    s.ranges = sim::parse_scan_text(sim::scan_as_text(s));
+  }
+  Process lidar({"cosim", "lidar-server", "--port", "0", "--dataset", path.string()});
+  Process edge({"cosim", "edge-server", "--port", "0", "--dataset", path.string()});
+  Process plain_edge({"cosim", "edge-server", "--port", "0"});  // the document's 1079 beams
+  const int lp = lidar.port(), ep = edge.port(), pp = plain_edge.port();
+  ASSERT_GT(lp, 0);
+  ASSERT_GT(ep, 0);
+  ASSERT_GT(pp, 0);
+  Process client({"cosim", "esp32-client", "--lidar", fmt::format("http://127.0.0.1:{}", lp), "--edge",
+                  fmt::format("http://127.0.0.1:{}", ep), "--scans", "30"});
+  const std::string log = client.rest();
+  EXPECT_EQ(client.wait(), 0) << log;
+  const auto expected = direct_poses(30, sent);
+  size_t at = 0;
+  for (int k = 0; k < 30; ++k) {
+    at = log.find(expected[size_t(k)], at);
+    ASSERT_NE(at, std::string::npos) << "scan " << k + 1 << ": " << expected[size_t(k)] << "\n" << log;
+  }
+  // The text carries ranges only: an edge in another geometry refuses the scan, naming both counts.
+  httplib::Client to_plain("127.0.0.1", pp);
+  const auto refused = to_plain.Post("/scan?param=1", sim::scan_as_text(sent.scans[0]), "text/plain");
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(refused->status, 400);
+  EXPECT_NE(refused->body.find("scan 1: 361 ranges, expected 1079"), std::string::npos) << refused->body;
+  EXPECT_EQ(lidar.stop(), 0);
+  EXPECT_EQ(edge.stop(), 0);
+  EXPECT_EQ(plain_edge.stop(), 0);
+  std::filesystem::remove(path);
+}
 
 TEST(Edge, FiftyScansThroughThreeProcessesGiveTheDirectPoses) {
   Process lidar({"cosim", "lidar-server", "--port", "0"});
