@@ -63,6 +63,14 @@ struct CpuParams {
   MixTable mixes;
 };
 
+// Whether the table's loops execute instructions of class k: a platform using the table
+// must then give that class its cycles.
+inline bool counts_class(const MixTable& t, size_t k) {
+  for (size_t l = 0; l < sw::kLoops; ++l)
+    if (t.per_iteration[l][k] > 0) return true;
+  return false;
+}
+
 class CpuCost {
  public:
   explicit CpuCost(CpuParams p) : p_(std::move(p)) {

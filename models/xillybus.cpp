@@ -201,12 +201,25 @@ size_t SimulatedXillybus::take_handed_over(Endpoint& e, uint8_t* w, size_t want,
   return got;
 }
 
-size_t SimulatedXillybus::read(int fd, void* buf, size_t n) {
-  Endpoint& e = *open_.at(size_t(fd));
+uint64_t SimulatedXillybus::enter_read() {
   const uint64_t latency = CpuClock::to_ps(p_.call_latency_s);
   call_ps_ += latency;
   cpu_.busy(latency);
-  uint64_t t = CpuClock::now_ps() + cpu_.take_pending() + latency;
+  return CpuClock::now_ps() + cpu_.take_pending() + latency;
+}
+
+size_t SimulatedXillybus::leave_read(uint64_t t_ps, size_t bytes) {
+  const uint64_t copy = CpuClock::to_ps(double(bytes) / p_.copy_bytes_per_s);
+  call_ps_ += copy;
+  cpu_.busy(copy);
+  CpuClock::wait_until(t_ps + copy);
+  bytes_up_ += bytes;
+  return bytes;
+}
+
+size_t SimulatedXillybus::read(int fd, void* buf, size_t n) {
+  Endpoint& e = *open_.at(size_t(fd));
+  uint64_t t = enter_read();
   const uint64_t deadline = t + CpuClock::to_ps(p_.rx_timeout_s);
   auto* w = static_cast<uint8_t*>(buf);
   const size_t bytes = size_t(e.fifo->beat_bytes());
@@ -242,20 +255,12 @@ size_t SimulatedXillybus::read(int fd, void* buf, size_t n) {
     }
     t = sleep_until_woken(t, handed);
   }
-  const uint64_t copy = CpuClock::to_ps(double(got * bytes) / p_.copy_bytes_per_s);
-  call_ps_ += copy;
-  cpu_.busy(copy);
-  CpuClock::wait_until(t + copy);
-  bytes_up_ += got * bytes;
-  return got * bytes;
+  return leave_read(t, got * bytes);
 }
 
 long SimulatedXillybus::read_available(int fd, void* buf, size_t n) {
   Endpoint& e = *open_.at(size_t(fd));
-  const uint64_t latency = CpuClock::to_ps(p_.call_latency_s);
-  call_ps_ += latency;
-  cpu_.busy(latency);
-  uint64_t t = CpuClock::now_ps() + cpu_.take_pending() + latency;
+  uint64_t t = enter_read();
   auto* w = static_cast<uint8_t*>(buf);
   const size_t bytes = size_t(e.fifo->beat_bytes());
   catch_up(e, t);
@@ -275,12 +280,7 @@ long SimulatedXillybus::read_available(int fd, void* buf, size_t n) {
     t = sleep_until_woken(t, hand_over(e, 1, t, kGaveUp));
     got = take_handed_over(e, w, n / bytes, t);
   }
-  const uint64_t copy = CpuClock::to_ps(double(got * bytes) / p_.copy_bytes_per_s);
-  call_ps_ += copy;
-  cpu_.busy(copy);
-  CpuClock::wait_until(t + copy);
-  bytes_up_ += got * bytes;
-  return static_cast<long>(got * bytes);
+  return static_cast<long>(leave_read(t, got * bytes));
 }
 
 }  // namespace models

@@ -112,6 +112,11 @@ class SimulatedXillybus final : public sw::DeviceFiles {
   // passes first (the words it moved stay in its buffer).
   static constexpr uint64_t kGaveUp = UINT64_MAX;
   uint64_t hand_over(Endpoint& e, size_t count, uint64_t request_ps, uint64_t deadline_ps);
+  // A read call's entry: its system-call and driver latency charged; returns when it has run.
+  uint64_t enter_read();
+  // A read call's end at t_ps: the copy of `bytes` to the user's buffer charged and
+  // waited for; returns `bytes`.
+  size_t leave_read(uint64_t t_ps, size_t bytes);
   // A write to the core's registers by the calling thread at t_ps; returns when it is done.
   uint64_t register_write(uint64_t t_ps);
   // The thread sleeping from t_ps until the interrupt for a buffer handed over at

@@ -41,11 +41,10 @@ json desktop_build_readings(const Platform& desktop, const std::vector<std::stri
     p.cpu.mixes = load_mix_table(table);
     // A class the table counts needs its cycles, as when the platform names the table.
     for (size_t k = 0; k < models::kInsnClasses; ++k)
-      for (size_t l = 0; l < sw::kLoops; ++l)
-        if (p.cpu.mixes.per_iteration[l][k] > 0 && p.cpu.cycles[k] <= 0)
-          throw ConfigError(fmt::format("{}: counts {} instructions, which {} gives no cycles", table,
-                                        models::kInsnClassNames[k], desktop.file),
-                            table, "desktop_other_mixes", "a class without cycles");
+      if (models::counts_class(p.cpu.mixes, k) && p.cpu.cycles[k] <= 0)
+        throw ConfigError(fmt::format("{}: counts {} instructions, which {} gives no cycles", table,
+                                      models::kInsnClassNames[k], desktop.file),
+                          table, "desktop_other_mixes", "a class without cycles");
     const json r = profile(p);
     // Where no loop is bound by the DDR, the total scales with cpi_scale, and a fit of it
     // to the calibrated total leaves the shares as they are.

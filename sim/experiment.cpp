@@ -102,10 +102,9 @@ Platform load_platform(const std::string& file, const TreeSource* source) {
     Section c = cpu.section("cycles");
     for (size_t k = 0; k < models::kInsnClasses; ++k) {
       const std::string cls(models::kInsnClassNames[k]);
-      bool used = false;
-      for (size_t l = 0; l < sw::kLoops; ++l) used = used || p.cpu.mixes.per_iteration[l][k] > 0;
       if (c.has(cls)) p.cpu.cycles[k] = c.param(cls, 0, 1000).value;
-      else if (used) c.fail({}, cls, fmt::format("missing: the mix table {} counts {} instructions", p.cpu.mixes.name, cls));
+      else if (models::counts_class(p.cpu.mixes, k))
+        c.fail({}, cls, fmt::format("missing: the mix table {} counts {} instructions", p.cpu.mixes.name, cls));
     }
     c.finish();
     p.cpu.cpi_scale = cpu.param("cpi_scale", 0.01, 100).value;

@@ -270,7 +270,9 @@ TEST(AxisFifoIp, DeferredReadsKeepTheTimeOfWaitedOnes) {
       ASSERT_EQ(exact[k]->got.size(), 2000u);
       EXPECT_NEAR(double(fast[k]->done_ps), double(exact[k]->done_ps), 0.005 * double(exact[k]->done_ps))
           << "a beat every " << gaps[k] << " ns: " << fast[k]->done_ps << " against " << exact[k]->done_ps;
-      if (gaps[k] == 10) EXPECT_GT(exact[k]->fifo.rx_full_waits(), 0u);  // the FIFO did fill
+      if (gaps[k] == 10) {
+        EXPECT_GT(exact[k]->fifo.rx_full_waits(), 0u);  // the FIFO did fill
+      }
     }
   });
 }

@@ -239,8 +239,9 @@ TEST(KernelGenerator, ACopiedExampleBuildsWithNoFrameworkEdit) {
   // No framework file names the shipped example: it is found by its descriptor alone.
   for (const char* dir : {"models", "sim", "tools", "scripts", "hls"})
     for (const auto& f : fs::recursive_directory_iterator(dir)) {
-      if (f.is_regular_file())
+      if (f.is_regular_file()) {
         EXPECT_FALSE(std::regex_search(slurp(f.path()), std::regex("\\bfir(64|_kernel)?\\b"))) << f.path();
+      }
     }
   EXPECT_FALSE(std::regex_search(slurp("CMakeLists.txt"), std::regex("\\bfir\\b")));
 }

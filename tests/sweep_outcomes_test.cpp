@@ -14,34 +14,19 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/sweep.h"
+#include "tests/sweep_files.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using testing_support::slurp;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
-
-std::string test_name() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
-
 // A sweep of the offload experiment, beside the shipped sweeps.
 std::string offload_sweep(const std::string& body) {
-  const std::string path = "configs/sweeps/.test-" + test_name() + ".yaml";
-  std::ofstream(path) << "sweep: test\nbase: ../experiments/offload.yaml\nreport: {latency: figures.total_us}\n" << body;
-  return path;
+  return testing_support::test_sweep("../experiments/offload.yaml", "figures.total_us", body);
 }
-
-std::string refusal(const std::string& body) {
-  try {
-    sim::load_sweep(offload_sweep(body));
-  } catch (const sim::ConfigError& e) {
-    return e.what();
-  }
-  return "accepted";
-}
+std::string refusal(const std::string& body) { return testing_support::sweep_refusal(offload_sweep(body)); }
 
 }  // namespace
 

@@ -20,16 +20,13 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/sweep.h"
+#include "tests/sweep_files.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using testing_support::slurp;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
 
 fs::path scratch() {
   const fs::path d = fs::temp_directory_path() /
@@ -40,22 +37,10 @@ fs::path scratch() {
   return d;
 }
 
-// A sweep file beside the shipped experiments, so `base:` is as a user writes it.
 std::string sweep_file(const std::string& body) {
-  const std::string path = std::string("configs/sweeps/.test-") +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
-  std::ofstream(path) << "sweep: test\nbase: ../experiments/cabanes2019.yaml\nreport: {latency: figures.hw.total_ms}\n" << body;
-  return path;
+  return testing_support::test_sweep("../experiments/cabanes2019.yaml", "figures.hw.total_ms", body);
 }
-
-std::string refusal(const std::string& body) {
-  try {
-    sim::load_sweep(sweep_file(body));
-  } catch (const sim::ConfigError& e) {
-    return e.what();
-  }
-  return "accepted";
-}
+std::string refusal(const std::string& body) { return testing_support::sweep_refusal(sweep_file(body)); }
 
 int cosim(const std::string& args, const fs::path& err, const std::string& env = "") {
   const std::string cmd = env + (env.empty() ? "" : " ") + std::string(COSIM_BINARY) + " " + args + " 2>" + err.string();
