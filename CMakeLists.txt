@@ -191,6 +191,9 @@ endif()
 # --- measure/: sw/'s loop mixes measured from the compiled code (scripts/measure-mixes.sh)
 add_executable(mix_fit measure/mix_fit.cpp)
 target_link_libraries(mix_fit PRIVATE cosim_sim Eigen3::Eigen)
+# mix_fit uses no SystemC, but cosim_sim names libsystemc.so, which asks for an sc_main.
+# Debian's gcc links --as-needed and drops it; clang (build-asan/) does not, unless told.
+target_link_options(mix_fit PRIVATE -Wl,--as-needed)
 add_executable(sw_reference_run measure/sw_reference_run.cpp)
 target_link_libraries(sw_reference_run PRIVATE cosim_sw)
 # sw/ as ARM code (label arm): scripts/build.sh cross-builds it into build/cross-TARGET

@@ -8,4 +8,6 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build-asan.sh
 source scripts/sanitizer-env.sh
-ctest --test-dir build-asan -LE slow -j"${JOBS:-$(nproc)}" --output-on-failure "$@"
+# Not the arm label: those tests run the ARM cross builds under qemu-user, which
+# scripts/build.sh makes for build/ only (build/cross-TARGET), uninstrumented.
+ctest --test-dir build-asan -LE 'slow|arm' -j"${JOBS:-$(nproc)}" --output-on-failure "$@"

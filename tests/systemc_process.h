@@ -2,9 +2,15 @@
 // child process (a gtest death test), so the whole binary can run in one go as well
 // as one test a process under ctest. The child exits 0 only if no assertion failed; its
 // failure messages go to its stdout, which the death test does not show: see below.
+// The child ends with _Exit, after flushing its output, and so without exit()'s handlers.
+// Under ASan one of those is LeakSanitizer's check, and after SystemC's stack switches it
+// no longer finds the pointers on the child's own stack: it reported gtest's death-test
+// objects, still held there, as leaked in every such test. These tests stay checked by
+// ASan's memory errors and by UBSan (README, "Fuzzing and sanitizers").
 #pragma once
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <string>
@@ -21,7 +27,8 @@ inline void in_own_process(const std::function<void()>& body) {
   EXPECT_EXIT(
       {
         body();
-        std::exit(::testing::Test::HasFailure() ? 1 : 0);
+        std::fflush(nullptr);
+        std::_Exit(::testing::Test::HasFailure() ? 1 : 0);
       },
       ::testing::ExitedWithCode(0), "");
 }
