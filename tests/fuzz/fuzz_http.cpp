@@ -3,11 +3,15 @@
 // servers must answer or close, never crash, and stay up for the next input.
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <sys/time.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <thread>
 
 #include "sim/edge.h"
@@ -42,7 +46,20 @@ void exchange(int port, const uint8_t* data, size_t size) {
   a.sin_family = AF_INET;
   a.sin_port = htons(uint16_t(port));
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  FUZZ_REQUIRE(::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);  // the server is still up
+  // libFuzzer's once-a-second SIGALRM can interrupt connect(), which then goes on by
+  // itself: wait for it to finish and take its outcome. The server must still be up.
+  int err = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 ? 0 : errno;
+  if (err == EINTR) {
+    pollfd p{fd, POLLOUT, 0};
+    while (::poll(&p, 1, -1) < 0 && errno == EINTR) {
+    }
+    socklen_t len = sizeof err;
+    ::getsockopt(fd, SOL_SOCKET, SO_ERROR, &err, &len);
+  }
+  if (err != 0) {
+    std::fprintf(stderr, "fuzz: connect to 127.0.0.1:%d: %s\n", port, std::strerror(err));
+    std::abort();
+  }
   timeval tv{2, 0};
   ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   ::setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &tv, sizeof tv);
@@ -55,6 +72,11 @@ void exchange(int port, const uint8_t* data, size_t size) {
   char buf[4096];
   while (::read(fd, buf, sizeof buf) > 0) {
   }
+  // Closed with a reset, so the socket skips TIME_WAIT: a campaign opens two connections
+  // an input, hundreds a second, and in TIME_WAIT they used up the ephemeral ports within
+  // ten minutes, after which connect() failed and the harness stopped as if on a crash.
+  const linger reset{1, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_LINGER, &reset, sizeof reset);
   ::close(fd);
 }
 
