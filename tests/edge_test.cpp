@@ -51,6 +51,21 @@ std::vector<std::string> direct_poses(int n, const sw::ScanLog& log = sw::synthe
   return out;
 }
 
+// The ESP32 client's arguments for `scans` scans from the LIDAR and edge servers' ports.
+std::vector<std::string> client_args(int lidar_port, int edge_port, int scans) {
+  return {"cosim", "esp32-client", "--lidar", fmt::format("http://127.0.0.1:{}", lidar_port), "--edge",
+          fmt::format("http://127.0.0.1:{}", edge_port), "--scans", std::to_string(scans)};
+}
+
+// Every expected pose in the client's log, in order.
+void expect_poses_in_order(const std::string& log, const std::vector<std::string>& expected) {
+  size_t at = 0;
+  for (size_t k = 0; k < expected.size(); ++k) {
+    at = log.find(expected[k], at);
+    ASSERT_NE(at, std::string::npos) << "scan " << k + 1 << ": " << expected[k] << "\n" << log;
+  }
+}
+
 // A CARMEN FLASER line of scan s (the log's reference pose as its odometry too).
 std::string flaser_line(const sw::Scan& s) {
   std::string l = fmt::format("FLASER {}", s.ranges.size());
@@ -86,16 +101,10 @@ TEST(Edge, ScansOfTheServedLogsGeometryGiveTheDirectPoses) {
   ASSERT_GT(lp, 0);
   ASSERT_GT(ep, 0);
   ASSERT_GT(pp, 0);
-  Process client({"cosim", "esp32-client", "--lidar", fmt::format("http://127.0.0.1:{}", lp), "--edge",
-                  fmt::format("http://127.0.0.1:{}", ep), "--scans", "30"});
+  Process client(client_args(lp, ep, 30));
   const std::string log = client.rest();
   EXPECT_EQ(client.wait(), 0) << log;
-  const auto expected = direct_poses(30, sent);
-  size_t at = 0;
-  for (int k = 0; k < 30; ++k) {
-    at = log.find(expected[size_t(k)], at);
-    ASSERT_NE(at, std::string::npos) << "scan " << k + 1 << ": " << expected[size_t(k)] << "\n" << log;
-  }
+  expect_poses_in_order(log, direct_poses(30, sent));
   // The text carries ranges only: an edge in another geometry refuses the scan, naming both counts.
   httplib::Client to_plain("127.0.0.1", pp);
   const auto refused = to_plain.Post("/scan?param=1", sim::scan_as_text(sent.scans[0]), "text/plain");
@@ -114,16 +123,10 @@ TEST(Edge, FiftyScansThroughThreeProcessesGiveTheDirectPoses) {
   const int lp = lidar.port(), ep = edge.port();
   ASSERT_GT(lp, 0);
   ASSERT_GT(ep, 0);
-  Process client({"cosim", "esp32-client", "--lidar", fmt::format("http://127.0.0.1:{}", lp), "--edge",
-                  fmt::format("http://127.0.0.1:{}", ep), "--scans", "50"});
+  Process client(client_args(lp, ep, 50));
   const std::string log = client.rest();
   EXPECT_EQ(client.wait(), 0) << log;
-  const auto expected = direct_poses(50);
-  size_t at = 0;
-  for (int k = 0; k < 50; ++k) {
-    at = log.find(expected[size_t(k)], at);
-    ASSERT_NE(at, std::string::npos) << "scan " << k + 1 << ": " << expected[size_t(k)];
-  }
+  expect_poses_in_order(log, direct_poses(50));
   EXPECT_EQ(lidar.stop(), 0);
   EXPECT_EQ(edge.stop(), 0);
 }
@@ -134,8 +137,7 @@ TEST(Edge, LostLidarServerIsReportedAndTheLoopResumes) {
   Process edge({"cosim", "edge-server", "--port", "0"});
   ASSERT_EQ(lidar->port(), port);
   const int ep = edge.port();
-  Process client({"cosim", "esp32-client", "--lidar", fmt::format("http://127.0.0.1:{}", port), "--edge",
-                  fmt::format("http://127.0.0.1:{}", ep), "--scans", "30"});
+  Process client(client_args(port, ep, 30));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   EXPECT_EQ(lidar->stop(), 0);  // the LIDAR server goes away mid-run...
   std::this_thread::sleep_for(std::chrono::milliseconds(600));
@@ -145,12 +147,7 @@ TEST(Edge, LostLidarServerIsReportedAndTheLoopResumes) {
   EXPECT_EQ(client.wait(), 0) << log;
   EXPECT_NE(log.find("connection to the LIDAR server lost at scan"), std::string::npos) << log;
   EXPECT_NE(log.find("connection to the LIDAR server back, resuming at scan"), std::string::npos) << log;
-  const auto expected = direct_poses(30);
-  size_t at = 0;
-  for (int k = 0; k < 30; ++k) {
-    at = log.find(expected[size_t(k)], at);
-    ASSERT_NE(at, std::string::npos) << "scan " << k + 1 << " lost";
-  }
+  expect_poses_in_order(log, direct_poses(30));
   EXPECT_EQ(lidar->stop(), 0);
   EXPECT_EQ(edge.stop(), 0);
 }
