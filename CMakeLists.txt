@@ -111,15 +111,30 @@ target_link_libraries(cosim_sim PUBLIC cosim_models yaml-cpp nlohmann_json::nloh
 target_compile_definitions(cosim_sim PUBLIC COSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            COSIM_KERNELGEN="${kernelgen}")
 target_include_directories(cosim_sim PRIVATE /usr/include)  # <stb/stb_image_write.h>, libstb-dev
+# --- applications: each registers itself under its config's `kind:` (sim/application.h)
+# An OBJECT library, so that every application's registration is linked in although
+# nothing names it. Out-of-tree applications: -DCOSIM_APPLICATION_DIRS="apps;/my/apps",
+# whose */*.cpp are compiled in (an application's folder may also hold kernels, found
+# through COSIM_KERNEL_DIRS).
+set(COSIM_APPLICATION_DIRS "${CMAKE_SOURCE_DIR}/apps" CACHE STRING
+    "Directories whose */*.cpp files are applications (;-separated)")
+set(APP_SOURCES)
+foreach(dir ${COSIM_APPLICATION_DIRS})
+  file(GLOB found CONFIGURE_DEPENDS ${dir}/*/*.cpp)
+  list(SORT found)
+  list(APPEND APP_SOURCES ${found})
+endforeach()
+add_library(cosim_apps OBJECT ${APP_SOURCES})
+target_link_libraries(cosim_apps PUBLIC cosim_sim)
 add_executable(cosim sim/main.cpp)
-target_link_libraries(cosim PRIVATE cosim_sim)
+target_link_libraries(cosim PRIVATE cosim_apps cosim_sim)
 
 # --- tests -----------------------------------------------------------------------------
 enable_testing()
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
 list(FILTER TEST_SOURCES EXCLUDE REGEX ".*/slurm_sweep_test\\.cpp$")  # its own binary, below
 add_executable(cosim_tests ${TEST_SOURCES} tests/sc_main_stub.cpp)
-target_link_libraries(cosim_tests PRIVATE cosim_sim GTest::gtest GTest::gtest_main)
+target_link_libraries(cosim_tests PRIVATE cosim_apps cosim_sim GTest::gtest GTest::gtest_main)
 verilate(cosim_tests SOURCES tests/fp32_ops.sv TOP_MODULE fp32_ops PREFIX Vfp32_ops
   INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl VERILATOR_ARGS -O3 -Wall -Wno-UNUSEDSIGNAL)
 verilate(cosim_tests SOURCES rtl/fp32_div_iter.sv TOP_MODULE fp32_div_iter PREFIX Vfp32_div_iter
@@ -160,7 +175,7 @@ gtest_discover_tests(cosim_slurm_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DIS
 if(COSIM_FUZZ)
   foreach(target scans cloud config sweep http)
     add_executable(fuzz_${target} tests/fuzz/fuzz_${target}.cpp tests/sc_main_stub.cpp)
-    target_link_libraries(fuzz_${target} PRIVATE cosim_sim)
+    target_link_libraries(fuzz_${target} PRIVATE cosim_apps cosim_sim)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

@@ -33,7 +33,10 @@ void SimulatedXillybus::add_upstream(const std::string& path, AxisFifo* fifo) {
 int SimulatedXillybus::open(const std::string& path) {
   auto it = endpoints_.find(path);
   if (it == endpoints_.end()) return -1;
-  open_.push_back(&it->second);
+  // A stream read to its end starts anew when its file is opened again (a frame a file).
+  Endpoint& e = it->second;
+  if (!e.downstream && e.handed == 0 && e.filling == 0) e.moved_eof = false;
+  open_.push_back(&e);
   return static_cast<int>(open_.size() - 1);
 }
 

@@ -9,10 +9,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "sim/application.h"
 #include "sim/config.h"
-#include "sim/experiment.h"
 #include "sim/files.h"
-#include "sim/nus2024.h"
 
 namespace sim {
 namespace fs = std::filesystem;
@@ -28,18 +27,7 @@ struct Entry {
 // What a run is held to: kernel cycle counts (exact) and modelled figures (tolerance).
 json metrics_of(const std::string& config) {
   RunOptions quiet;
-  if (is_slam_experiment(config)) {
-    const SlamExperiment e = load_slam_experiment(config);
-    const json s = in_children({[&] { return run_slam_experiment(e, quiet).summary; }})[0];
-    return {{"cycles", {{"edt", s["accelerator"]["edt_kernel_cycles_all_grids"]},
-                        {"edt.cosim_offload", s["accelerator"]["cosim_offload"]["kernel_cycles"]}}},
-            {"figures", s["figures"]}};
-  }
-  const Experiment e = load_experiment(config);
-  const json s = run_isolated({e}, quiet)[0].summary;
-  json cycles;
-  for (const char* k : {"og", "pf", "bs"}) cycles[k] = s["kernels"][k]["cycles"];
-  return {{"cycles", cycles}, {"figures", s["figures"]}};
+  return load_application(config)->check_metrics(quiet);
 }
 
 std::string xml_escape(const std::string& s) {

@@ -34,15 +34,6 @@ void simulate(double limit_s, const std::string& program_error) {
         fmt::format("simulation fault at t={:.6f} s: {}", sc_core::sc_time_stamp().to_seconds(), program_error));
 }
 
-std::string experiment_kind(const std::string& file, const TreeSource* source) {
-  try {
-    const YAML::Node n = source ? (*source)(file) : load_tree(file);
-    if (n.IsMap() && n["kind"].IsDefined() && n["kind"].IsScalar()) return n["kind"].Scalar();
-  } catch (const std::exception&) {
-  }
-  return "segmentation";
-}
-
 models::AxisFifoIpParams load_axis_fifo(Section s, double stream_clock_hz) {
   models::AxisFifoIpParams p;
   p.tx_depth_words = static_cast<uint32_t>(s.param("tx_depth_words", 16, 1 << 20).value);
@@ -145,6 +136,7 @@ Platform load_platform(const std::string& file, const TreeSource* source) {
              fmt::format("{} bits: PG021's Stream Data Width is 8, 16, 32, 64, 128, 256, 512 or 1024", p.axi_dma.stream_width_bits));
     p.axi_dma.stream_clock_hz = d.param("stream_clock_mhz", 1, 1000).value * 1e6;
     p.axi_dma.memory_bytes_per_s = d.param("memory_mb_s", 1, 1e6).value * 1e6;
+    if (d.has("coherent_memory_mb_s")) p.coherent_memory_bytes_per_s = d.param("coherent_memory_mb_s", 1, 1e6).value * 1e6;
     p.axi_dma.setup_s = d.param("setup_us", 0, 1e6).value * 1e-6;
     d.finish();
   }
@@ -184,17 +176,23 @@ Platform load_platform(const std::string& file, const TreeSource* source) {
   return p;
 }
 
+std::string platform_file(Section& root) {
+  const std::string plat = root.text("platform");
+  const fs::path at = fs::path(plat).is_absolute() ? fs::path(plat) : fs::path(root.file()).parent_path() / plat;
+  if (const std::string why = input_file_problem(at.string()); !why.empty())
+    root.fail(YAML::Node(), "platform", fmt::format("no platform file {} ({})", at.string(), why));
+  return at.string();
+}
+
 Experiment load_experiment(const std::string& file, const TreeSource* source) {
   Experiment e;
   e.file = file;
   Section root = Section::load(file, &e.params, source);
+  root.choice("kind", {"segmentation"});
   e.name = root.text("experiment");
   root.text("description", "");
-  const std::string plat = root.text("platform");
+  const fs::path plat_path = platform_file(root);
   const fs::path base = fs::path(file).parent_path();
-  const fs::path plat_path = fs::path(plat).is_absolute() ? fs::path(plat) : base / plat;
-  if (const std::string why = input_file_problem(plat_path.string()); !why.empty())
-    root.fail(YAML::Node(), "platform", fmt::format("no platform file {} ({})", plat_path.string(), why));
   {
     Section w = root.section("workload");
     e.cloud = w.text("cloud", "synthetic");

@@ -36,6 +36,9 @@ struct Platform {
   bool has_xillybus = false, has_axi_dma = false;
   models::XillybusParams xillybus;
   models::AxiDmaParams axi_dma;
+  // The DMA's memory bandwidth on the cache-coherent port (the Zynq-7000's ACP, the
+  // UltraScale+'s HPC), each device's own data sheet; 0: the platform declares none.
+  double coherent_memory_bytes_per_s = 0;
   models::PsMmioParams ps_mmio;
   bool has_wifi = false;
   double wifi_bytes_per_s = 0, wifi_request_s = 0;
@@ -65,12 +68,11 @@ struct Experiment {
   std::vector<Param> params;  // experiment-level calibrations, if any
 };
 
-// A config's `kind:` (slam, offload), or "segmentation" where it has none or cannot be
-// read (its loader then reports why, with the position).
-std::string experiment_kind(const std::string& file, const TreeSource* source = nullptr);
-
 // source: where the trees come from (a sweep's point); nullptr reads the files.
 Platform load_platform(const std::string& file, const TreeSource* source = nullptr);
+// The experiment's `platform:` file, relative to the experiment's own (or absolute);
+// refused at the key when it cannot be read.
+std::string platform_file(Section& root);
 // An experiment's axis_fifo section: the AXI4-Stream FIFO core's build options (PG080).
 models::AxisFifoIpParams load_axis_fifo(Section s, double stream_clock_hz);
 Experiment load_experiment(const std::string& file, const TreeSource* source = nullptr);

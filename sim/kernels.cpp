@@ -24,6 +24,19 @@ KernelDescriptor kernel_descriptor(const std::string& variant) {
   return load_kernel_descriptor(kernel_entry(variant).descriptor);
 }
 
+KernelDescriptor single_input_kernel(Section& s, const std::string& key, const std::string& variant,
+                                     const std::string& feeder) {
+  KernelDescriptor d;
+  try {
+    d = kernel_descriptor(variant);
+  } catch (const std::invalid_argument& x) {
+    s.refuse(YAML::Node(), key, x.what());
+  }
+  if (d.inputs() != 1)
+    s.refuse(YAML::Node(), key, fmt::format("{} has {} input streams; the {} feeds one", variant, d.inputs(), feeder));
+  return d;
+}
+
 KernelBuild resource_build(const std::string& variant) {
   const KernelDescriptor d = kernel_descriptor(variant);
   const KernelVariant& v = d.variant(variant);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "models/stream_kernel.h"
+#include "sim/config.h"
 #include "sim/kernel_descriptor.h"
 #include "sim/resources.h"
 
@@ -16,6 +17,10 @@ namespace sim {
 // std::invalid_argument naming the closest.
 const models::KernelEntry& kernel_entry(const std::string& variant);
 KernelDescriptor kernel_descriptor(const std::string& variant);
+// The descriptor of the variant named at `key` of s, refused there (Infeasible) when no
+// kernel declares it or it has other than one input stream (`feeder` says what feeds it).
+KernelDescriptor single_input_kernel(Section& s, const std::string& key, const std::string& variant,
+                                     const std::string& feeder);
 // What yosys synthesises for the variant: its top, parameters and sources.
 KernelBuild resource_build(const std::string& variant);
 // Every (variant, family) whose resources its descriptor says are committed.

@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "sim/application.h"
 #include "sim/check.h"
 #include "sim/edge.h"
 #include "sim/lidar_server.h"
@@ -40,7 +41,7 @@ int sc_main(int argc, char** argv) {
   run->add_option("--trace", trace,
                   "write the Verilated kernels' waves (FST, first 2M cycles) to FILE.KERNEL.fst (a SLAM run: "
                   "its co-simulated EDT offload)");
-  uint64_t max_grid_cells = sim::kDefaultMaxGridCells;
+  uint64_t max_grid_cells = sim::RunLimits{}.max_grid_cells;
   run->add_option("--max-grid-cells", max_grid_cells,
                   "a SLAM run is refused when its grids could exceed this many cells (default 4194304)")
       ->check(CLI::PositiveNumber);
@@ -181,16 +182,10 @@ int sc_main(int argc, char** argv) {
     if (*srv) return sim::run_lidar_server(lidar);
     if (*edge_srv) return sim::run_edge_server(edge_opts);
     if (*esp_cli) return sim::run_esp32_client(esp);
-    if (*run && sim::is_offload_experiment(config)) {
-      const sim::OffloadExperiment e = sim::load_offload_experiment(config);
-      sim::write_offload_run(out, e, trace);
-    } else if (*run && sim::is_slam_experiment(config)) {
-      const sim::SlamExperiment e = sim::load_slam_experiment(config);
-      sim::check_slam_grid_size(e, max_grid_cells);
-      sim::write_slam_run(out, e, opts);
-    } else if (*run) {
-      const sim::Experiment e = sim::load_experiment(config);
-      sim::write_run(out, e, sim::run_experiment(e, opts));
+    if (*run) {
+      const auto app = sim::load_application(config);
+      app->check_limits({max_grid_cells});
+      app->write_run(out, opts);
     } else {
       sim::reproduce(paper, out, opts);
     }

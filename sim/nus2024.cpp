@@ -29,10 +29,6 @@ namespace sim {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-bool is_slam_experiment(const std::string& file, const TreeSource* source) {
-  return experiment_kind(file, source) == "slam";
-}
-
 SlamExperiment load_slam_experiment(const std::string& file, const TreeSource* source) {
   SlamExperiment e;
   e.file = file;

@@ -36,8 +36,6 @@ struct SlamExperiment {
   std::optional<RtlFullSizeParams> rtl_full_size;  // accelerator.rtl_full_size: the RTL at full size
 };
 
-// True if the YAML file declares `kind: slam`.
-bool is_slam_experiment(const std::string& file, const TreeSource* source = nullptr);
 SlamExperiment load_slam_experiment(const std::string& file, const TreeSource* source = nullptr);
 // The SLAM's grids grow with the square of 1 / pixel_m: the fine grid over a scan's reach
 // (the usable range each way, plus the border) has at most this many cells. A run is

@@ -1,36 +1,37 @@
 #include "sim/offload.h"
 
+#include "sim/attachment.h"
 #include "sim/kernels.h"
 #include "sim/stream_file.h"
 
-#include <cstring>
 #include <filesystem>
 
 #include <fmt/format.h>
 #include <systemc>
 
-#include "models/axi_dma.h"
 #include "models/axis_fifo.h"
-#include "models/axis_fifo_ip.h"
 #include "models/function_thread.h"
-#include "models/memory.h"
 #include "models/pl_domain.h"
-#include "models/ps_mmio.h"
 #include "models/stream_kernel.h"
-#include "models/tlm_memory.h"
-#include "models/tlm_mmio_target.h"
-#include "models/tlm_register_port.h"
-#include "models/xillybus.h"
-#include "sw/axi_dma_driver.h"
-#include "sw/axis_fifo_driver.h"
 
 namespace sim {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-bool is_offload_experiment(const std::string& file, const TreeSource* source) {
-  return experiment_kind(file, source) == "offload";
+namespace {
+AttachmentSpec attachment_of(const OffloadExperiment& e) {
+  AttachmentSpec a;
+  a.integration = e.integration;
+  a.binding = e.binding;
+  a.xillybus_chunk_bytes = e.xillybus_chunk_bytes;
+  a.xillybus_tlast_on_close = e.xillybus_tlast_on_close;
+  a.fifo = e.fifo;
+  a.at = e.integration_at;
+  a.integration_key = "offload.integration";
+  a.kernel_key = "offload.kernel";
+  return a;
 }
+}  // namespace
 
 OffloadExperiment load_offload_experiment(const std::string& file, const TreeSource* source) {
   OffloadExperiment e;
@@ -39,20 +40,11 @@ OffloadExperiment load_offload_experiment(const std::string& file, const TreeSou
   e.name = root.text("experiment");
   root.choice("kind", {"offload"});
   root.text("description", "");
-  const fs::path plat = fs::path(file).parent_path() / root.text("platform");
-  if (const std::string why = input_file_problem(plat.string()); !why.empty())
-    root.fail(YAML::Node(), "platform", fmt::format("no platform file {} ({})", plat.string(), why));
+  const std::string plat = platform_file(root);
   {
     Section o = root.section("offload");
     e.kernel = o.text("kernel");
-    KernelDescriptor d;
-    try {
-      d = kernel_descriptor(e.kernel);
-    } catch (const std::invalid_argument& x) {
-      o.refuse(YAML::Node(), "kernel", x.what());
-    }
-    if (d.inputs() != 1)
-      o.refuse(YAML::Node(), "kernel", fmt::format("{} has {} input streams; the offload feeds one", e.kernel, d.inputs()));
+    single_input_kernel(o, "kernel", e.kernel, "offload");
     e.integration = o.choice("integration", {"xillybus", "axis_fifo", "axi_dma", "axi_dma_acp"});
     e.integration_at = o.where(o.node()["integration"]);
     e.binding = o.choice("binding", {"direct", "tlm"}, "direct");
@@ -82,19 +74,12 @@ OffloadExperiment load_offload_experiment(const std::string& file, const TreeSou
     o.finish();
   }
   Section fifo = root.section("axis_fifo");
-  {
-    Section a = root.section("acp");
-    e.acp_memory_bytes_per_s = a.param("memory_mb_s", 1, 1e6).value * 1e6;
-    a.finish();
-  }
-  e.platform = load_platform(plat.string(), source);
+  e.platform = load_platform(plat, source);
   e.fifo = load_axis_fifo(fifo, e.platform.pl_clock_hz);
   root.finish();
-  if (e.integration == "xillybus" && !e.platform.has_xillybus)
-    root.fail(YAML::Node(), "offload.integration", fmt::format("{} has no xillybus section", plat.string()));
-  if (e.integration != "xillybus" && !e.platform.has_axi_dma)
-    root.fail(YAML::Node(), "offload.integration",
-              fmt::format("{} has no axi_dma and ps_mmio sections (the PS's register port)", plat.string()));
+  const KernelDescriptor d = kernel_descriptor(e.kernel);
+  const auto ports = d.ports_of(d.variant(e.kernel));
+  check_attachment(e.platform, attachment_of(e), e.kernel, ports.front().width_bits, ports.back().width_bits);
   return e;
 }
 
@@ -145,26 +130,8 @@ RunResult run_offload_experiment(const OffloadExperiment& e, const std::string& 
   models::PlDomain pl("pl", p.pl_clock_hz, 1000);
   auto kernel = models::make_kernel(e.kernel);
   const int in_bits = kernel->input_width_bits(0), out_bits = kernel->output_width_bits();
-  // Each integration carries the widths its data sheet allows, and its stream is the
-  // kernel's: a kernel of another width needs a width converter the block design lacks.
-  // The keys each refusal is about, for a sweep to name the axis that caused it.
-  auto refuse = [&](const std::string& why, std::vector<std::string> keys) {
-    keys.insert(keys.begin(), {"offload.kernel", "offload.integration"});
-    throw Infeasible(fmt::format("{}: offload.integration: {}", e.integration_at, why), keys, why);
-  };
-  if (in_bits != out_bits && e.integration != "axi_dma" && e.integration != "axi_dma_acp")
-    refuse(fmt::format("{}'s streams are {} and {} bits; {} carries one width", e.kernel, in_bits, out_bits, e.integration), {});
-  if (e.integration == "axis_fifo" && in_bits != 32)
-    refuse(fmt::format("{} streams {} bits; the AXI4-Stream FIFO's AXI4-Lite data port is 32 (PG080)", e.kernel, in_bits), {});
-  if (e.integration == "xillybus" && in_bits != p.xillybus.stream_width_bits)
-    refuse(fmt::format("{} streams {} bits; the platform's xillybus.stream_width_bits is {}", e.kernel, in_bits,
-                       p.xillybus.stream_width_bits),
-           {"platform.xillybus.stream_width_bits"});
-  if ((e.integration == "axi_dma" || e.integration == "axi_dma_acp") &&
-      (in_bits != p.axi_dma.stream_width_bits || out_bits != p.axi_dma.stream_width_bits))
-    refuse(fmt::format("{} streams {} bits in and {} out; the platform's axi_dma.stream_width_bits is {}", e.kernel, in_bits,
-                       out_bits, p.axi_dma.stream_width_bits),
-           {"platform.axi_dma.stream_width_bits"});
+  const AttachmentSpec spec = attachment_of(e);
+  check_attachment(p, spec, e.kernel, in_bits, out_bits);
   const Input input = make_input(e, *kernel);
   const size_t in_bytes = input.bytes.size(), out_bytes = input.expected.size();
   const size_t in_beat = size_t(in_bits) / 8, out_beat = size_t(out_bits) / 8;
@@ -181,134 +148,26 @@ RunResult run_offload_experiment(const OffloadExperiment& e, const std::string& 
   kernel->bind_input(0, &to_kernel);
   kernel->bind_output(&from_kernel);
   pl.add_kernel(kernel.get());
-  pl.watch_input(&to_kernel);
-  pl.watch_output(&from_kernel);
   const models::CpuCost cost(p.cpu);
-  models::CpuClock clock(cost);
+  const auto attachment = make_attachment(p, spec, cost, pl, to_kernel, from_kernel, std::max(in_bytes, out_bytes));
+  Attachment& a = *attachment;
   Split s;
-  std::unique_ptr<models::Memory> mem;
-  std::unique_ptr<models::AxiDma> dma;
-  std::unique_ptr<models::AxisFifoIp> fifo;
-  std::unique_ptr<models::SimulatedPsMmio> ps;
-  std::unique_ptr<models::MemoryTarget> ddr;
-  std::unique_ptr<models::MmioTarget> registers;
-  std::unique_ptr<models::TlmRegisterPort> register_port;
-  std::unique_ptr<models::SimulatedXillybus> bus;
-  std::unique_ptr<models::FunctionThread> program;
-  auto now = [] { return models::CpuClock::now_ps(); };
-  const std::string write_file = fmt::format("/dev/xillybus_write_{}", in_bits),
-                    read_file = fmt::format("/dev/xillybus_read_{}", out_bits);
-
-  if (e.integration == "xillybus") {
-    bus = std::make_unique<models::SimulatedXillybus>(p.xillybus, cost, pl);
-    bus->add_downstream(write_file, &to_kernel, e.xillybus_tlast_on_close);
-    bus->add_upstream(read_file, &from_kernel);
-    program = std::make_unique<models::FunctionThread>("program", [&] {
-      try {
-        const uint64_t t0 = now(), busy0 = bus->cpu_busy_ps();
-        const int down = bus->open(write_file), up = bus->open(read_file);
-        bus->mark("opened");
-        s.setup = bus->marks().back().time_ps - t0;
-        s.output.resize(out_bytes + out_beat);
-        size_t got = 0;
-        bus->concurrently({[&] {
-                             for (size_t at = 0; at < in_bytes;) {
-                               const size_t n = std::min(e.xillybus_chunk_bytes, in_bytes - at);
-                               at += bus->write(down, reinterpret_cast<const char*>(input.bytes.data()) + at, n);
-                             }
-                             bus->close(down);
-                           },
-                           [&] {
-                             // Read until end of file (the kernel's TLAST).
-                             while (true) {
-                               const size_t room = s.output.size() - got;
-                               const size_t n = bus->read(up, reinterpret_cast<char*>(s.output.data()) + got,
-                                                          std::min(e.xillybus_chunk_bytes, room));
-                               if (n == 0) break;
-                               got += n;
-                               if (got >= s.output.size()) s.output.resize(s.output.size() * 2);
-                             }
-                           }});
-        bus->mark("done");
-        s.output.resize(got);
-        s.total = bus->marks().back().time_ps - t0;
-        s.cpu_busy = bus->cpu_busy_ps() - busy0;
-      } catch (const std::exception& x) {
-        s.error = x.what();
-      }
-      sc_core::sc_stop();
-    });
-  } else {
-    models::PsMmioParams mp = p.ps_mmio;
-    models::AxiDmaParams dp = p.axi_dma;
-    if (e.integration == "axi_dma_acp") {
-      mp.coherent = true;  // the port snoops the caches: no flush, no invalidate
-      dp.memory_bytes_per_s = e.acp_memory_bytes_per_s;
+  models::FunctionThread program("program", [&] {
+    try {
+      const uint64_t t0 = models::CpuClock::now_ps();
+      a.open();
+      s.output = a.transfer(input.bytes, out_bytes, nullptr, 0);
+      a.clock().sync();
+      s.total = models::CpuClock::now_ps() - t0;
+      s.setup = a.setup_end_ps() - t0;
+      s.cache = a.cache_maintenance_ps();
+      // The DMA program is one thread, busy but for its polling; the others count their threads' work.
+      s.cpu_busy = e.integration == "axi_dma" || e.integration == "axi_dma_acp" ? s.total - a.polled_ps() : a.cpu_busy_ps();
+    } catch (const std::exception& x) {
+      s.error = x.what();
     }
-    mem = std::make_unique<models::Memory>(0x1000'0000, 2 * (in_bytes + out_bytes) + (1 << 20));
-    models::MmioDevice* device;
-    if (e.integration == "axis_fifo") {
-      fifo = std::make_unique<models::AxisFifoIp>("axis_fifo", e.fifo, to_kernel, from_kernel, pl.fifo_changed, pl.progress);
-      device = fifo.get();
-    } else if (e.binding == "tlm") {
-      dma = std::make_unique<models::AxiDma>("axi_dma", dp, to_kernel, from_kernel, pl.fifo_changed, pl.progress);
-      ddr = std::make_unique<models::MemoryTarget>("ddr", *mem);
-      dma->memory_socket.bind(ddr->socket);
-      device = dma.get();
-    } else {
-      dma = std::make_unique<models::AxiDma>("axi_dma", dp, *mem, to_kernel, from_kernel, pl.fifo_changed, pl.progress);
-      device = dma.get();
-    }
-    if (e.binding == "tlm") {
-      registers = std::make_unique<models::MmioTarget>("registers", *device);
-      register_port = std::make_unique<models::TlmRegisterPort>("register_port", device);
-      register_port->socket.bind(registers->socket);
-      device = register_port.get();
-    }
-    ps = std::make_unique<models::SimulatedPsMmio>(mp, clock, *device, *mem, mem->base());
-    ps->watch_activity([&] { return pl.stepped_cycles(); });
-    program = std::make_unique<models::FunctionThread>("program", [&] {
-      try {
-        const uint64_t t0 = now(), busy0 = clock.busy_ps();
-        uint64_t waited = 0;
-        if (fifo) {
-          sw::StreamFifo f(*ps, *ps, e.fifo.rx_cut_through);
-          f.reset();
-          clock.sync();
-          s.setup = now() - t0;
-          const std::vector<uint32_t> words = models::words_of(input.bytes);
-          f.send_stream(words.data(), in_words, e.fifo.tx_depth_words);
-          s.output = models::bytes_of(f.receive());
-        } else {
-          sw::DmaChannel send(*ps, *ps, sw::DmaChannel::Direction::mm2s, p.axi_dma.length_bits);
-          sw::DmaChannel recv(*ps, *ps, sw::DmaChannel::Direction::s2mm, p.axi_dma.length_bits);
-          send.start();
-          recv.start();
-          const sw::DmaBuffer in = ps->allocate(in_bytes), out = ps->allocate(out_bytes);
-          std::memcpy(in.data, input.bytes.data(), in_bytes);
-          recv.transfer(out, out_bytes);  // arm S2MM first
-          send.transfer(in, in_bytes);
-          clock.sync();
-          s.setup = now() - t0 - ps->cache_maintenance_ps();
-          const uint64_t w0 = now(), c0 = ps->cache_maintenance_ps();
-          send.wait();
-          const size_t got = recv.wait();
-          clock.sync();
-          // PYNQ's wait() polls: the CPU is busy but for that, which an interrupt would free.
-          waited = now() - w0 - (ps->cache_maintenance_ps() - c0);
-          s.output.assign(static_cast<const uint8_t*>(out.data), static_cast<const uint8_t*>(out.data) + got);
-        }
-        clock.sync();
-        s.total = now() - t0;
-        s.cache = ps->cache_maintenance_ps();
-        // The FIFO's polls are bare reads; the DMA's wait loop also runs its own code.
-        s.cpu_busy = fifo ? clock.busy_ps() - busy0 - ps->poll_ps() : s.total - waited;
-      } catch (const std::exception& x) {
-        s.error = x.what();
-      }
-      sc_core::sc_stop();
-    });
-  }
+    sc_core::sc_stop();
+  });
   simulate(100, s.error);
   if (s.total == 0) throw SimulationFault("simulation fault: the offload did not finish (deadlock)");
   if (s.output != input.expected)

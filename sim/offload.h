@@ -36,13 +36,10 @@ struct OffloadExperiment {
   size_t xillybus_chunk_bytes = 4096;  // bytes a write() or read() call
   bool xillybus_tlast_on_close = false;  // the last word written before close() carries TLAST
   models::AxisFifoIpParams fifo;
-  double acp_memory_bytes_per_s = 0;
   std::vector<Param> params;
   std::string integration_at;          // file:line:column of offload.integration, for refusals
 };
 
-// True if the YAML file declares `kind: offload`.
-bool is_offload_experiment(const std::string& file, const TreeSource* source = nullptr);
 OffloadExperiment load_offload_experiment(const std::string& file, const TreeSource* source = nullptr);
 // Throws Infeasible for a transfer the integration cannot carry as configured.
 RunResult run_offload_experiment(const OffloadExperiment& e, const std::string& trace_path = "");

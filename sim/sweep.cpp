@@ -190,13 +190,14 @@ struct Override {
   YAML::Mark mark;
 };
 
-// Which file an axis's key goes into: an experiment's platform file for "platform.KEY"
-// (segmentation) or "platforms.NAME.KEY" (SLAM), else the experiment itself.
-void targets(const std::string& base, const YAML::Node& tree, bool slam, Override& o) {
+// Which file an axis's key goes into: the platform file an experiment names for
+// "platform.KEY" (`platform: FILE`) or "platforms.NAME.KEY" (`platforms: {NAME: FILE}`),
+// else the experiment itself.
+void targets(const std::string& base, const YAML::Node& tree, Override& o) {
   const std::vector<std::string> parts = split_dots(o.axis);
   size_t prefix = 0;
-  if (!slam && parts.size() > 1 && parts[0] == "platform") prefix = 1;
-  if (slam && parts.size() > 2 && parts[0] == "platforms") prefix = 2;
+  if (parts.size() > 1 && parts[0] == "platform" && tree.IsMap() && tree["platform"].IsScalar()) prefix = 1;
+  if (parts.size() > 2 && parts[0] == "platforms" && tree.IsMap() && tree["platforms"].IsMap()) prefix = 2;
   if (prefix == 0) {
     o.file = base;
     o.path = parts;
@@ -213,22 +214,21 @@ void targets(const std::string& base, const YAML::Node& tree, bool slam, Overrid
   o.path.assign(parts.begin() + long(prefix), parts.end());
 }
 
-void resolve(const Sweep& s, const YAML::Node& base_tree, const std::string& kind, SweepPoint& p) {
-  const bool slam = kind == "slam";
+void resolve(const Sweep& s, const YAML::Node& base_tree, SweepPoint& p) {
   YAML::Node tree = YAML::Clone(base_tree);
   std::vector<Override> overrides;
   for (const auto& [axis, value] : p.values) {
     Override o;
     o.axis = axis;
     o.value = value;
-    targets(s.base, base_tree, slam, o);
+    targets(s.base, base_tree, o);
     overrides.push_back(o);
   }
   for (const Override& o : overrides)
     if (o.file == s.base) set_path(tree, o.path, o.value);
   // A platform axis goes into the platform the point's own experiment names.
   for (Override& o : overrides)
-    if (o.file != s.base) targets(s.base, tree, slam, o);
+    if (o.file != s.base) targets(s.base, tree, o);
   for (size_t i = 0; i < p.values.size(); ++i) {
     for (const SweepFactor& f : s.factors)
       for (const SweepAxis& a : f.axes)
@@ -249,37 +249,11 @@ void resolve(const Sweep& s, const YAML::Node& base_tree, const std::string& kin
     return t;
   };
   try {
-    p.kind = kind;
-    if (kind == "offload") {
-      p.offload = load_offload_experiment(s.base, &source);
-      const OffloadExperiment& e = p.offload;
-      p.kernels = {offload_kernel_build(e)};
-      p.device = e.platform.device;
-      p.power_w = e.platform.power_mw / 1000;
-    } else if (slam) {
-      p.slam_experiment = load_slam_experiment(s.base, &source);
-      const SlamExperiment& e = p.slam_experiment;
-      if (e.data != "synthetic") hash.add_file(e.data);
-      std::map<std::string, int> params{{"UNROLL", e.directives.unroll}};
-      if (e.directives.merge) params["MERGE"] = 1;
-      p.kernels = {{"edt_kernel", params}};
-      p.device = e.kria.device;
-      p.power_w = e.kria.power_mw / 1000;
-    } else {
-      p.segmentation = load_experiment(s.base, &source);
-      const Experiment& e = p.segmentation;
-      if (e.cloud != "synthetic") hash.add_file(e.cloud);
-      const std::map<std::string, int> datapath = e.fixed16 ? std::map<std::string, int>{{"FIXED", 1}} : std::map<std::string, int>{};
-      std::map<std::string, int> og = datapath;
-      std::map<std::string, int> pf = datapath;
-      if (e.og_pipelined) og["PIPELINE"] = 1;
-      if (e.pf_pipelined) pf["PIPELINE"] = 1;
-      if (e.map_segmentation == "hw") p.kernels = {{"og_kernel", og}, {"pf_kernel", pf}};
-      if (e.map_box_slicing == "hw")
-        p.kernels.push_back({"bs_kernel", e.bs_pipelined ? std::map<std::string, int>{{"PIPELINE", 1}} : std::map<std::string, int>{}});
-      p.device = e.platform.device;
-      p.power_w = e.platform.power_mw / 1000;
-    }
+    p.app = load_application(s.base, &source);
+    for (const std::string& f : p.app->data_files()) hash.add_file(f);
+    p.kernels = p.app->kernels();
+    p.device = p.app->platform().device;
+    p.power_w = p.app->platform().power_mw / 1000;
     p.family = family_of_part(p.device["part"].get<std::string>());
   } catch (const Infeasible& e) {
     // Well-formed but refused (a width a data sheet does not allow, an unknown kernel):
@@ -431,7 +405,6 @@ Sweep load_sweep(const std::string& file) {
     total *= f.size();
   }
   const YAML::Node base_tree = load_tree(s.base);
-  const std::string kind = is_slam_experiment(s.base) ? "slam" : is_offload_experiment(s.base) ? "offload" : "segmentation";
   std::vector<size_t> at(s.factors.size(), 0);
   for (size_t n = 0; n < total; ++n) {
     SweepPoint p;
@@ -444,7 +417,7 @@ Sweep load_sweep(const std::string& file) {
       }
     for (const auto& c : s.constraints)
       if (p.skipped_by.empty() && !keeps(s, c, p)) p.skipped_by = c.text;
-    if (p.skipped_by.empty()) resolve(s, base_tree, kind, p);
+    if (p.skipped_by.empty()) resolve(s, base_tree, p);
     s.points.push_back(std::move(p));
     for (size_t f = s.factors.size(); f-- > 0;) {
       if (++at[f] < s.factors[f].size()) break;
@@ -478,9 +451,7 @@ bool read_cached(const fs::path& f, Outcome& o) {
 json run_point(const SweepPoint& p) {
   RunOptions quiet;
   try {
-    const json summary = p.kind == "slam"      ? run_slam_experiment(p.slam_experiment, quiet).summary
-                         : p.kind == "offload" ? run_offload_experiment(p.offload).summary
-                                               : run_experiment(p.segmentation, quiet).summary;
+    const json summary = p.app->run(quiet).summary;
     return {{"status", "ok"}, {"summary", summary}};
   } catch (const Infeasible& e) {
     return {{"status", "infeasible"}, {"error", refusal(p, e, axis_of(p, e))}};
@@ -881,8 +852,13 @@ int run_sweep(const Sweep& s, const std::string& dir_s, const SweepOptions& o) {
     }
     for (auto& [per, series] : groups) {
       for (auto& [by, pts] : series) std::sort(pts.begin(), pts.end());
-      const std::string name = per.empty() ? "latency_lines" : "latency_lines_" + per;
-      crossings += lines_plot(plots, name, per.empty() ? s.name : s.name + " (" + per + ")", s.lines_x, lat_label, series);
+      // A value that is a file (a platform) names its plot by its stem; any other byte
+      // a file name cannot hold becomes '_'.
+      std::string tag = per.find('/') != std::string::npos ? fs::path(per).stem().string() : per;
+      for (char& c : tag)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
+      const std::string name = per.empty() ? "latency_lines" : "latency_lines_" + tag;
+      crossings += lines_plot(plots, name, per.empty() ? s.name : s.name + " (" + tag + ")", s.lines_x, lat_label, series);
     }
   }
 

@@ -12,9 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
-#include "sim/experiment.h"
-#include "sim/nus2024.h"
-#include "sim/offload.h"
+#include "sim/application.h"
 #include "sim/resources.h"
 #include "sim/sweep_slurm.h"
 
@@ -46,10 +44,7 @@ struct SweepPoint {
   std::string refused;                              // why its integration is refused (infeasible), or empty
   std::string skipped_by;                           // the constraint that skipped it, or empty
   std::string hash;                                 // of the resolved config and the build
-  std::string kind;                                 // segmentation, slam or offload
-  Experiment segmentation;
-  SlamExperiment slam_experiment;
-  OffloadExperiment offload;
+  std::shared_ptr<const Application> app;           // the base with the point's values, loaded
   std::vector<KernelBuild> kernels;                 // what the point puts in the PL
   std::string family;                               // yosys synth_xilinx family of its device
   nlohmann::json device;                            // the PL's resources

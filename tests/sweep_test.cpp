@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/segmentation/segmentation_app.h"
 #include "sim/sweep.h"
 #include "tests/sweep_files.h"
 
@@ -27,6 +28,10 @@ using nlohmann::json;
 using testing_support::slurp;
 
 namespace {
+
+const sim::Experiment& segmentation_of(const sim::SweepPoint& p) {
+  return dynamic_cast<const sim::SegmentationApp&>(*p.app).experiment();
+}
 
 fs::path scratch() {
   const fs::path d = fs::temp_directory_path() /
@@ -67,9 +72,9 @@ TEST(Sweep, ExpandsAxesZipsRangesAndConstraints) {
     EXPECT_EQ(!p.skipped_by.empty(), std::get<0>(want[i]) == "2000") << i;
   }
   // The values really reach the experiment, and distinct configs hash apart.
-  EXPECT_EQ(s.points[1].segmentation.scene.points, 1000u);
-  EXPECT_EQ(s.points[1].segmentation.seg.grid_w, 64);
-  EXPECT_EQ(s.points[1].segmentation.seg.grid_h, 48);
+  EXPECT_EQ(segmentation_of(s.points[1]).scene.points, 1000u);
+  EXPECT_EQ(segmentation_of(s.points[1]).seg.grid_w, 64);
+  EXPECT_EQ(segmentation_of(s.points[1]).seg.grid_h, 48);
   EXPECT_NE(s.points[0].hash, s.points[1].hash);
   EXPECT_EQ(s.points[0].hash, sim::load_sweep(sweep_file("axes:\n  workload.points: [1000]\n"
                                                          "  segmentation.grid_width: [32]\n  segmentation.grid_height: [16]\n"))
@@ -85,9 +90,9 @@ TEST(Sweep, GeometricRangesAndPlatformAxes) {
       "axes:\n  workload.points: {from: 1000, to: 8000, factor: 2}\n"
       "zip:\n  - platform.pl.clock_mhz: [50, 100]\n    kernels.clock_period_ns: [20, 10]\n"));
   ASSERT_EQ(s.points.size(), 8u);
-  EXPECT_EQ(s.points[6].segmentation.scene.points, 8000u);
-  EXPECT_DOUBLE_EQ(s.points[0].segmentation.platform.pl_clock_hz, 50e6);
-  EXPECT_DOUBLE_EQ(s.points[1].segmentation.platform.pl_clock_hz, 100e6);
+  EXPECT_EQ(segmentation_of(s.points[6]).scene.points, 8000u);
+  EXPECT_DOUBLE_EQ(segmentation_of(s.points[0]).platform.pl_clock_hz, 50e6);
+  EXPECT_DOUBLE_EQ(segmentation_of(s.points[1]).platform.pl_clock_hz, 100e6);
 }
 
 TEST(Sweep, BadSweepFilesAreRefusedAtTheirPosition) {

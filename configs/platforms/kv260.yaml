@@ -56,6 +56,7 @@ axi_dma:
   length_bits: {value: 26, source: "PG021: Buffer Length Register Width, 8 to 26 bits; PYNQ's DMA demo uses 26"}
   stream_clock_mhz: {value: 100, source: "the DMA and the IP on pl_clk0 (PYNQ default 100 MHz)"}
   memory_mb_s: {value: 4264, source: "S_AXI_HP0_FPD 128-bit at 333 MHz (UG1085), less DDR efficiency: assumed 80 %"}
+  coherent_memory_mb_s: {value: 4264, source: "S_AXI_HPC0_FPD 128-bit at 333 MHz (UG1085: I/O-coherent through the CCI-400, so no cache maintenance), less DDR efficiency: assumed 80 % as HP0"}
   setup_us: {value: 1.0, source: "assumed: PG021 latency from LENGTH write to first beat, order of 100 cycles"}
 ps_mmio:
   register_access_ns: {value: 150, source: "assumed: an uncached 32-bit access over M_AXI_HPM0_FPD"}

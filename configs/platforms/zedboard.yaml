@@ -112,6 +112,7 @@ axi_dma:
   length_bits: {value: 23, source: "PG021: Buffer Length Register Width (8 to 26 bits); 23 bits, 8 MB a transfer"}
   stream_clock_mhz: {value: 100, source: "the DMA and the IP on FCLK_CLK0, the kernels' 100 MHz"}
   memory_mb_s: {value: 800, source: "S_AXI_HP0 64-bit (UG585 ch. 5) at the DMA's 100 MHz: 8 bytes a cycle"}
+  coherent_memory_mb_s: {value: 800, source: "S_AXI_ACP 64-bit (UG585 ch. 5) at the DMA's 100 MHz, as HP0; coherent with L1/L2 through the SCU, so no cache maintenance"}
   setup_us: {value: 1.0, source: "assumed: PG021 latency from LENGTH write to first beat, order of 100 cycles"}
 ps_mmio:
   register_access_ns: {value: 150, source: "assumed: an uncached 32-bit access over M_AXI_GP0 (as on the KV260)"}

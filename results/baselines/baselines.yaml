@@ -9,3 +9,18 @@ baselines:
   slam_small:
     config: slam_small.yaml
     time_tolerance: 0.001
+  offload_xillybus:
+    config: offload_xillybus.yaml
+    time_tolerance: 0.001
+  offload_axis_fifo:
+    config: offload_axis_fifo.yaml
+    time_tolerance: 0.001
+  offload_axi_dma:
+    config: offload_axi_dma.yaml
+    time_tolerance: 0.001
+  offload_axi_dma_acp:
+    config: offload_axi_dma_acp.yaml
+    time_tolerance: 0.001
+  stream_loop_kv260:
+    config: stream_loop_kv260.yaml
+    time_tolerance: 0.001

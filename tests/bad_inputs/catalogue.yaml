@@ -15,7 +15,7 @@
   dirs: [platforms/dir.yaml]
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
-  message: 'experiments/e\.yaml:4:11: platform: no platform file .*dir\.yaml \(is a directory\)'
+  message: 'experiments/e\.yaml:5:11: platform: no platform file .*dir\.yaml \(is a directory\)'
 - name: platform_is_a_symlink_loop
   files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [[zedboard.yaml, loop.yaml]]}}
   symlinks: {platforms/loop.yaml: loop.yaml}
@@ -31,7 +31,7 @@
   files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['experiment: cabanes2019', 'experiment: caf\xe9'], ], raw: true}}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
-  message: 'experiments/e\.yaml:3:16: byte 0xe9 is not UTF-8'
+  message: 'experiments/e\.yaml:4:16: byte 0xe9 is not UTF-8'
 - name: platform_name_not_utf8
   files:
     platforms/zedboard.yaml: {copy: configs/platforms/zedboard.yaml, replace: [['name: ZedBoard', 'name: Zed\xff\xfeBoard']], raw: true}
@@ -57,12 +57,12 @@
   files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['grid_width:', 'grid_widht:']]}}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
-  message: "experiments/e\\.yaml:17:3: segmentation\\.grid_widht: unknown key \\(did you mean 'grid_width'\\?\\)"
+  message: "experiments/e\\.yaml:18:3: segmentation\\.grid_widht: unknown key \\(did you mean 'grid_width'\\?\\)"
 - name: wrong_type
   files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['points: 205300', 'points: many']]}}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
-  message: "experiments/e\\.yaml:7:11: workload\\.points: expected an integer, got 'many'"
+  message: "experiments/e\\.yaml:8:11: workload\\.points: expected an integer, got 'many'"
 - name: out_of_range
   files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['grid_width: 120', 'grid_width: 200']]}}
   args: [run, experiments/e.yaml, --out, out]
@@ -72,7 +72,7 @@
   files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['grid_height: 120', "grid_height: 120\n  grid_width: 64"]]}}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
-  message: 'segmentation\.grid_width: given twice \(first at line 17\)'
+  message: 'segmentation\.grid_width: given twice \(first at line 18\)'
 - name: fixed_point_pipelined
   files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['pipeline: "off"', "pipeline: og\n  datatype: fixed16"]]}}
   args: [run, experiments/e.yaml, --out, out]

@@ -1,10 +1,8 @@
-// The config loaders on any bytes, as a platform file and as each kind of experiment
+// The config loaders on any bytes, as a platform file and as the experiment of its kind
 // (experiments/fuzz.yaml, so that ../platforms/... resolves): they load it, or refuse it
 // with an InputError (exit 2). Any other exception would be an exit 1, and is a finding.
+#include "sim/application.h"
 #include "sim/config.h"
-#include "sim/experiment.h"
-#include "sim/nus2024.h"
-#include "sim/offload.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -16,15 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
   };
   refused_or_loaded([&] { sim::load_platform(path); });
-  if (sim::is_slam_experiment(path)) {
-    refused_or_loaded([&] {
-      const sim::SlamExperiment e = sim::load_slam_experiment(path);
-      sim::check_slam_grid_size(e, sim::kDefaultMaxGridCells);
-    });
-  } else if (sim::is_offload_experiment(path)) {
-    refused_or_loaded([&] { sim::load_offload_experiment(path); });
-  } else {
-    refused_or_loaded([&] { sim::load_experiment(path); });
-  }
+  // Every registered application's loader, through the seam cosim run uses.
+  refused_or_loaded([&] { sim::load_application(path)->check_limits({}); });
   return 0;
 }

@@ -1,5 +1,6 @@
 # Golden regression run: Table I on the ZedBoard with a tenth of the points. Its summary,
 # small.summary.json, must not change unless a model, a kernel or the platform did.
+kind: segmentation
 experiment: cabanes2019-small
 platform: ../../configs/platforms/zedboard.yaml
 workload:

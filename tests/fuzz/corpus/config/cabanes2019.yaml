@@ -1,5 +1,6 @@
 # Cabanes et al. (2019), Table I on the ZedBoard: segmentation (occupancy grid + point
 # filtering) and box slicing, all-software vs the three HLS IPs over Xillybus.
+kind: segmentation
 experiment: cabanes2019
 platform: ../platforms/zedboard.yaml
 workload:

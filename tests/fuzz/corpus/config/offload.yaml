@@ -16,5 +16,3 @@ axis_fifo:                    # the AXI4-Stream FIFO core (PG080) as the block d
   rx_depth_words: {value: 8192, source: "PG080: C_RX_FIFO_DEPTH, as above; a received packet holds at most depth - 4 words"}
   receive: store_and_forward  # or cut_through: read as it arrives, a packet may outgrow the FIFO
   rx_full_threshold_words: {value: 4096, source: "PG080: C_RX_FIFO_PF_THRESHOLD, a Vivado option; half the FIFO chosen here (cut-through's driver waits for it)"}
-acp:
-  memory_mb_s: {value: 800, source: "S_AXI_ACP 64-bit (UG585 ch. 5) at the DMA's 100 MHz, as HP0; coherent with L1/L2 through the SCU, so no cache maintenance"}

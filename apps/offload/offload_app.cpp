@@ -1,0 +1,37 @@
+// One offload of a kernel's input through one attachment: sim/offload.h's experiment
+// and runner behind the application seam.
+#include "sim/application.h"
+#include "sim/offload.h"
+#include "sim/report.h"
+
+namespace sim {
+namespace {
+
+class OffloadApp final : public Application {
+ public:
+  explicit OffloadApp(OffloadExperiment e) : e_(std::move(e)) {}
+  const std::string& kind() const override { return kind_; }
+  const Platform& platform() const override { return e_.platform; }
+  std::vector<KernelBuild> kernels() const override { return {offload_kernel_build(e_)}; }
+  std::vector<std::string> data_files() const override {
+    std::vector<std::string> f;
+    for (const std::string& x : {e_.input_file, e_.reference_file})
+      if (!x.empty()) f.push_back(x);
+    return f;
+  }
+  RunResult run(const RunOptions& o) const override { return run_offload_experiment(e_, o.trace_path); }
+  void write_run(const std::string& dir, const RunOptions& o) const override { write_offload_run(dir, e_, o.trace_path); }
+
+ private:
+  const std::string kind_ = "offload";
+  OffloadExperiment e_;
+};
+
+const RegisterApplication registered{
+    {"offload", "one kernel's input through one attachment (Xillybus, AXI4-Stream FIFO, AXI DMA on HP or ACP)",
+     [](const std::string& file, const TreeSource* source) -> std::unique_ptr<Application> {
+       return std::make_unique<OffloadApp>(load_offload_experiment(file, source));
+     }}};
+
+}  // namespace
+}  // namespace sim

@@ -1,0 +1,52 @@
+#include "sim/application.h"
+
+#include <fmt/format.h>
+
+namespace sim {
+
+namespace {
+// Function-local: the applications register during static initialisation, in an order
+// across files that C++ leaves open.
+std::vector<ApplicationKind>& registry() {
+  static std::vector<ApplicationKind> r;
+  return r;
+}
+}  // namespace
+
+RegisterApplication::RegisterApplication(ApplicationKind k) {
+  for (const ApplicationKind& a : registry())
+    if (a.kind == k.kind) throw std::logic_error("two applications register kind " + k.kind);
+  registry().push_back(std::move(k));
+}
+
+const std::vector<ApplicationKind>& registered_applications() { return registry(); }
+
+const ApplicationKind& application_kind(const std::string& file, const TreeSource* source) {
+  std::set<std::string> kinds;
+  for (const ApplicationKind& a : registry()) kinds.insert(a.kind);
+  std::vector<Param> unused;
+  Section root = Section::load(file, &unused, source);
+  if (!root.node().IsMap()) root.fail(root.node(), "kind", "expected a mapping (an experiment config)");
+  if (!root.has("kind"))
+    root.fail(YAML::Node(), "kind",
+              fmt::format("missing: an experiment names its application (one of: {})", fmt::join(kinds, ", ")));
+  const std::string kind = root.choice("kind", std::vector<std::string>(kinds.begin(), kinds.end()));
+  for (const ApplicationKind& a : registry())
+    if (a.kind == kind) return a;
+  throw std::logic_error("unreachable");
+}
+
+std::unique_ptr<Application> load_application(const std::string& file, const TreeSource* source) {
+  return application_kind(file, source).load(file, source);
+}
+
+nlohmann::json Application::check_metrics(const RunOptions& o) const {
+  const nlohmann::json s = in_children({[&] { return run(o).summary; }})[0];
+  nlohmann::json cycles = nlohmann::json::object();
+  if (s.contains("kernels"))
+    for (auto it = s["kernels"].begin(); it != s["kernels"].end(); ++it)
+      if (it.value().contains("cycles")) cycles[it.key()] = it.value()["cycles"];
+  return {{"cycles", cycles}, {"figures", s["figures"]}};
+}
+
+}  // namespace sim
