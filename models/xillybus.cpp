@@ -33,6 +33,9 @@ void SimulatedXillybus::add_upstream(const std::string& path, AxisFifo* fifo) {
 int SimulatedXillybus::open(const std::string& path) {
   auto it = endpoints_.find(path);
   if (it == endpoints_.end()) return -1;
+  // The end of file belongs to the open that read it (the driver clears it on open): a
+  // stream opened again reads its next packet.
+  it->second.moved_eof = false;
   open_.push_back(&it->second);
   return static_cast<int>(open_.size() - 1);
 }
