@@ -15,11 +15,22 @@ decimals, the precision the platforms give them.
 
   scripts/calibrate.py            refit all, print old -> new, rewrite the platform files
   scripts/calibrate.py --check    only say which figures are off their fit (exit 1 if any)
-Needs ./build/cosim (scripts/build.sh)."""
-import json, os, re, subprocess, sys, tempfile
+Needs ./build/cosim (scripts/build.sh; $CALIBRATE_COSIM names another, for the tests).
+
+The runs read a copy of configs/ in a temporary folder, where the perturbed values go: a
+cosim run beside it reads the tracked files, never a value 1 % off, and a killed refit
+leaves the tree as it was. Only a refit that settled writes the tracked platform files."""
+import json, os, re, shutil, signal, subprocess, sys, tempfile
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 os.chdir(root)
+cosim = os.path.abspath(os.environ.get("CALIBRATE_COSIM", "./build/cosim"))
+# The copy of configs/ the runs read (main() makes it).
+work = None
+
+
+def copy_of(path):
+    return os.path.join(work, path)
 experiments = {"p1": "configs/experiments/cabanes2019.yaml", "p2": "configs/experiments/nus2024.yaml"}
 published_files = {"p1": "configs/published/cabanes2019.yaml", "p2": "configs/published/nus2024.yaml"}
 
@@ -55,7 +66,9 @@ def calibrations():
     return found
 
 
-def set_value(path, index, value):
+def set_value(path, index, value, into=None):
+    """Writes the value into the copy, or into `into`."""
+    path = into or copy_of(path)
     lines = open(path).read().split("\n")
     v = re.match(r"(\s+value:\s*)([-0-9.e]+)(.*)", lines[index])
     lines[index] = f"{v.group(1)}{value:.4f}{v.group(3)}"
@@ -69,23 +82,19 @@ def run(paper):
     # no figure; the fit runs a copy without it, beside the original so its paths resolve.
     src = experiments[paper]
     text = "".join(l for l in open(src) if not re.match(r"\s+rtl_full_size:", l))
-    copy = os.path.join(os.path.dirname(src), f".calibrate-{os.getpid()}.yaml")
-    try:
-        with open(copy, "w") as f:
-            f.write(text)
-        with tempfile.TemporaryDirectory() as d:
-            out = os.path.join(d, "run")
-            subprocess.run(["./build/cosim", "run", copy, "--out", out], check=True,
-                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            return json.load(open(os.path.join(out, "summary.json")))["figures"]
-    finally:
-        os.remove(copy)
+    copy = copy_of(os.path.join(os.path.dirname(src), f".calibrate-{os.path.basename(src)}"))
+    with open(copy, "w") as f:
+        f.write(text)
+    out = os.path.join(work, "run")
+    shutil.rmtree(out, ignore_errors=True)
+    subprocess.run([cosim, "run", copy, "--out", out], check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return json.load(open(os.path.join(out, "summary.json")))["figures"]
 
 
-def main():
+def refit():
     check = "--check" in sys.argv[1:]
     cals = calibrations()
-    originals = {path: open(path).read() for path in {c[0] for c in cals}}
     off = []
     for paper in sorted({c[2][:2] for c in cals}):
         mine = [c for c in cals if c[2][:2] == paper]
@@ -125,14 +134,23 @@ def main():
             sys.exit(f"calibrate: {paper}'s calibrations did not settle")
         if not check:
             for path, idx, fid, _ in mine:
+                set_value(path, idx, values[fid], into=path)
                 print(f"{path}: {fid}: {old[fid]:.4f} -> {values[fid]:.4f}")
-    if check:
-        for path, text in originals.items():
-            with open(path, "w") as f:
-                f.write(text)
     for o in off:
         print("calibrate:", o)
-    sys.exit(1 if off else 0)
+    return 1 if off else 0
+
+
+def main():
+    global work
+    # SIGTERM and SIGHUP unwind as an exit does, so that the copy goes with the process.
+    for sig in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, lambda n, _: sys.exit(128 + n))
+    with tempfile.TemporaryDirectory(prefix="calibrate-") as d:
+        work = d
+        shutil.copytree("configs", copy_of("configs"))
+        status = refit()
+    sys.exit(status)
 
 
 main()
