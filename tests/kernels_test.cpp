@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "models/stream_kernel.h"
@@ -244,6 +245,53 @@ TEST(KernelGenerator, ACopiedExampleBuildsWithNoFrameworkEdit) {
       }
     }
   EXPECT_FALSE(std::regex_search(slurp("CMakeLists.txt"), std::regex("\\bfir\\b")));
+}
+
+// The README's recipe keeps the copy's top module: its Verilator model must still be its
+// own, or both archives define one class and the link silently takes the first.
+TEST(KernelGenerator, ACopyKeepingItsTopGetsItsOwnModel) {
+  TempDir t;
+  const fs::path mine = t.path / "kernels" / "myfir";
+  fs::create_directories(mine);
+  std::string yaml = slurp("kernels/fir/kernel.yaml");
+  yaml = std::regex_replace(yaml, std::regex("kernel: fir"), "kernel: myfir");
+  yaml = std::regex_replace(yaml, std::regex("\n  fir(64)?:"), "\n  myfir$1:");
+  yaml = std::regex_replace(yaml, std::regex("fir_kernel.sv"), fs::absolute("kernels/fir/fir_kernel.sv").string());
+  yaml = std::regex_replace(yaml, std::regex("golden.cpp"), fs::absolute("kernels/fir/golden.cpp").string());
+  std::ofstream(mine / "kernel.yaml") << yaml;
+  const fs::path out = t.path / "gen";
+  // Either order of the descriptors gives each model the same prefix.
+  for (const std::string& order : {"kernels/fir/kernel.yaml " + (mine / "kernel.yaml").string(),
+                                   (mine / "kernel.yaml").string() + " kernels/fir/kernel.yaml"}) {
+    const std::string cmd = std::string(COSIM_KERNELGEN) + " " + out.string() + " " + order;
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const std::string cmake = slurp(out / "kernels.cmake");
+    std::set<std::string> prefixes;
+    size_t models = 0;
+    const std::regex prefix("PREFIX (\\w+)");
+    for (std::sregex_iterator m(cmake.begin(), cmake.end(), prefix), end; m != end; ++m, ++models)
+      prefixes.insert((*m)[1]);
+    EXPECT_EQ(models, 4u) << cmake;
+    EXPECT_EQ(prefixes.size(), models) << cmake;
+    // The shipped kernel's model keeps its name.
+    EXPECT_NE(cmake.find("TOP_MODULE fir_kernel PREFIX Vfir_kernel INCLUDE_DIRS"), std::string::npos) << cmake;
+    EXPECT_NE(slurp(out / "myfir.binding.cpp").find("VerilatedKernel<Vfir_kernel_myfir>"), std::string::npos);
+  }
+}
+
+// kernelgen's only arguments are a folder and descriptors: --help is no folder.
+TEST(KernelGenerator, HelpPrintsTheUsageAndWritesNothing) {
+  TempDir t;
+  for (const char* arg : {"--help", "-h"}) {
+    const std::string cmd = "cd " + t.path.string() + " && " + COSIM_KERNELGEN + " " + arg + " >out.txt 2>err.txt";
+    EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << arg;
+    EXPECT_NE(slurp(t.path / "out.txt").find("usage: kernelgen OUT_DIR DESCRIPTOR"), std::string::npos) << arg;
+    EXPECT_FALSE(fs::exists(t.path / arg)) << arg;
+  }
+  const std::string bad = "cd " + t.path.string() + " && " + COSIM_KERNELGEN + " --out x >out.txt 2>err.txt";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
+  EXPECT_NE(slurp(t.path / "err.txt").find("kernelgen: unknown option --out"), std::string::npos) << slurp(t.path / "err.txt");
+  EXPECT_FALSE(fs::exists(t.path / "--out"));
 }
 
 // Inputs and references from files named in the experiment: the FIR's samples as .npy,
