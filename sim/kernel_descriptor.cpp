@@ -188,6 +188,23 @@ KernelDescriptor load_kernel_descriptor(const std::string& file) {
     d.input_generator = g.boolean("input_generator", false);
     g.finish();
   }
+  if (root.has("options")) {
+    Section os = root.section("options");
+    for (auto it = os.node().begin(); it != os.node().end(); ++it) {
+      KernelOption o;
+      o.name = it->first.Scalar();
+      if (!identifier(o.name)) os.fail(it->first, o.name, "an option's name must be an identifier");
+      Section s = os.section(o.name);
+      s.choice("type", {"integer"});
+      o.min = s.integer("min", INT64_MIN, INT64_MAX);
+      o.max = s.integer("max", o.min, INT64_MAX);
+      o.def = s.integer("default", o.min, o.max);
+      o.description = s.text("description", "");
+      s.finish();
+      d.options.push_back(o);
+    }
+    os.finish();
+  }
   root.finish();
   return d;
 }

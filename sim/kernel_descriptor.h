@@ -4,6 +4,7 @@
 // each variant's Verilator build and C++ binding); the simulator reads them for ports,
 // widths and resources. Errors name file:line:column and the key, as every config's do.
 #pragma once
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -26,6 +27,13 @@ struct KernelVariant {
   std::vector<std::string> resources;   // device families whose yosys result is committed
 };
 
+// A value the kernel's golden model and input generator take (offload.options), with its
+// range: the descriptor declares every one, and a config's value is checked at load.
+struct KernelOption {
+  std::string name, description;
+  int64_t min = 0, max = 0, def = 0;  // type: integer, the only type a KernelCall carries
+};
+
 struct KernelDescriptor {
   std::string name, file, dir, description;
   std::string top;                        // top module
@@ -46,6 +54,7 @@ struct KernelDescriptor {
   std::vector<KernelVariant> variants;    // the first is the kernel's default build
   std::vector<std::string> golden_sources;  // C++ defining COSIM_GOLDEN(NAME) (models/kernel_io.h)
   bool input_generator = false;             // they also define COSIM_INPUT(NAME)
+  std::vector<KernelOption> options;        // declared offload.options, in the descriptor's order
 
   const KernelVariant& variant(const std::string& name) const;
   // The ports as variant v builds them (its width applied).

@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <set>
 
 #include <fmt/format.h>
 #include <systemc>
@@ -61,11 +62,19 @@ OffloadExperiment load_offload_experiment(const std::string& file, const TreeSou
     e.words = static_cast<uint64_t>(o.integer("words", 8, 1 << 24));
     e.seed = static_cast<uint64_t>(o.integer("seed", 0, INT64_MAX, 1));
     if (o.has("options")) {
+      // The kernel's own options in the range its descriptor declares (a grid of 0 or 129
+      // once ran for ever). Another kernel's are let be, for a study sweeping offload.kernel
+      // over one base; a key no descriptor declares is refused, with the closest declared.
       Section opts = o.section("options");
-      for (auto it = opts.node().begin(); it != opts.node().end(); ++it)
-        e.options[it->first.Scalar()] = opts.integer(it->first.Scalar(), INT64_MIN, INT64_MAX);
+      for (const KernelOption& k : d.options)
+        if (opts.has(k.name)) e.options[k.name] = opts.integer(k.name, k.min, k.max);
+      std::set<std::string> seen;
+      for (const auto& entry : models::registered_kernels())
+        if (seen.insert(entry.descriptor).second)
+          for (const KernelOption& k : load_kernel_descriptor(entry.descriptor).options) opts.has(k.name);
       opts.finish();
     }
+    for (const KernelOption& k : d.options) e.options.emplace(k.name, k.def);
     const fs::path here = fs::path(file).parent_path();
     const models::KernelEntry& k = kernel_entry(e.kernel);
     for (auto [key, path] : {std::pair<const char*, std::string*>{"input", &e.input_file}, {"reference", &e.reference_file}})

@@ -144,6 +144,69 @@ TEST(Offload, AnUnknownKernelIsRefusedAtItsPosition) {
   }
 }
 
+// A kernel's options are its descriptor's, each in its declared range, refused at load
+// with its position: the og's grid of 0, -5 or 129 once ran for ever.
+TEST(Offload, AKernelOptionOutOfItsDeclaredRangeIsRefusedAtItsPosition) {
+  TempDir t;
+  auto load = [&](const std::string& kernel, const std::string& options) -> std::string {
+    std::string yaml = slurp("configs/experiments/offload.yaml");
+    yaml = std::regex_replace(yaml, std::regex("kernel: edt "), "kernel: " + kernel + " ");
+    yaml = std::regex_replace(yaml, std::regex("options: \\{grid: 32\\}"), "options: " + options);
+    yaml = std::regex_replace(yaml, std::regex("platform: \\.\\./platforms/"), "platform: " + fs::absolute("configs/platforms").string() + "/");
+    std::ofstream(t.path / "offload.yaml") << yaml;
+    try {
+      sim::load_offload_experiment((t.path / "offload.yaml").string());
+    } catch (const sim::ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  for (const char* grid : {"0", "-5", "129", "99999999999999"})
+    EXPECT_NE(load("og", std::string("{grid: ") + grid + "}").find(std::string("offload.yaml:13:19: offload.options.grid: ") + grid +
+                                                                  " is out of range [1, 128]"),
+              std::string::npos)
+        << grid << ": " << load("og", std::string("{grid: ") + grid + "}");
+  EXPECT_EQ(load("og", "{grid: 128}"), "");
+  EXPECT_EQ(load("og", "{grid: 1}"), "");
+  EXPECT_NE(load("og", "{grid: 12.5}").find("offload.options.grid: expected an integer"), std::string::npos);
+  EXPECT_NE(load("og", "{gird: 32}").find("offload.yaml:13:13: offload.options.gird: unknown key (did you mean 'grid'?)"),
+            std::string::npos)
+      << load("og", "{gird: 32}");
+  // Another kernel's option is let be (a study sweeps offload.kernel over one base), a key
+  // no kernel declares is not.
+  EXPECT_EQ(load("edt", "{grid: 32}"), "");
+  EXPECT_NE(load("edt", "{sides: 32}").find("offload.options.sides: unknown key (did you mean 'grid'?)"), std::string::npos);
+  // Through the CLI: at once, exit 2, one line.
+  const std::string cmd = std::string(COSIM_BINARY) + " run " + (t.path / "offload.yaml").string() + " --out " +
+                          (t.path / "out").string() + " 2>" + (t.path / "err.txt").string();
+  load("og", "{grid: 0}");
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
+  EXPECT_NE(slurp(t.path / "err.txt").find("offload.options.grid: 0 is out of range [1, 128]"), std::string::npos)
+      << slurp(t.path / "err.txt");
+  EXPECT_FALSE(fs::exists(t.path / "out"));
+}
+
+// Every option a descriptor declares has a type, a range and a default within it.
+TEST(KernelDescriptor, OptionsAreDeclaredWithTypeAndRange) {
+  const auto og = sim::kernel_descriptor("og");
+  ASSERT_EQ(og.options.size(), 1u);
+  EXPECT_EQ(og.options[0].name, "grid");
+  EXPECT_EQ(og.options[0].min, 1);
+  EXPECT_EQ(og.options[0].max, 128);
+  EXPECT_EQ(og.options[0].def, 32);
+  EXPECT_NE(descriptor_error(std::string(kGood) + "options:\n  n: {type: integer, min: 4, max: 2, default: 3}\n")
+                .find("options.n.max: 2 is out of range"),
+            std::string::npos);
+  EXPECT_NE(descriptor_error(std::string(kGood) + "options:\n  n: {min: 1, max: 2, default: 1}\n").find("options.n.type"),
+            std::string::npos);
+  EXPECT_NE(descriptor_error(std::string(kGood) + "options:\n  n: {type: real, min: 1, max: 2, default: 1}\n").find("options.n.type"),
+            std::string::npos);
+  EXPECT_NE(descriptor_error(std::string(kGood) + "options:\n  n: {type: integer, min: 1, max: 2, default: 7}\n")
+                .find("options.n.default: 7 is out of range [1, 2]"),
+            std::string::npos);
+  EXPECT_EQ(descriptor_error(std::string(kGood) + "options:\n  n: {type: integer, min: 1, max: 2, default: 1}\n"), "");
+}
+
 // The FIR, written for this README's walk-through, through every integration on 32 bits,
 // and through the DMA on 64: its output is its golden model's (the run checks), and a
 // 64-bit beat carrying two samples takes the kernel half the cycles.

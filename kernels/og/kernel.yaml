@@ -18,3 +18,10 @@ variants:
 golden:
   sources: [golden.cpp]
   input_generator: true
+options:                      # offload.options, the input generator's
+  grid:
+    type: integer
+    min: 1
+    max: 128                  # the kernel's arrays: 2^GRID_LOG2 cells a side (hls::kMaxGridSide)
+    default: 32
+    description: cells a side of the grid the generated configuration asks for

@@ -91,6 +91,12 @@
   exit: 2
   message: 'workload\.hall_m 9: no room for 8 exhibits clear of the walk \(0 placed\)'
 
+- name: offload_option_out_of_range
+  files: {experiments/o.yaml: {copy: configs/experiments/offload.yaml, replace: [['kernel: edt ', 'kernel: og '], ['{grid: 32}', '{grid: 129}']]}}
+  args: [run, experiments/o.yaml, --out, out]
+  exit: 2
+  message: 'experiments/o\.yaml:13:19: offload\.options\.grid: 129 is out of range \[1, 128\]'
+
 # --- data files -------------------------------------------------------------------------
 - name: carmen_pose_1e308
   files:
