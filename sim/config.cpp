@@ -230,9 +230,19 @@ Param Section::param(const std::string& key, double lo, double hi) {
     if (p.source.empty() && p.calibrated.empty())
       fail(n, key, "a parameter needs a 'source' or, if fitted, 'calibrated: FIGURE_ID'");
   } else {
-    p.value = number(key, lo, hi);
+    number(key, lo, hi);  // a malformed value says so first
+    fail(n, key, "a parameter is {value, source: WHERE IT COMES FROM} (or calibrated: FIGURE_ID), not a bare number");
   }
   if (params_) params_->push_back(p);
+  return p;
+}
+
+Param Section::integer_param(const std::string& key, int64_t lo, int64_t hi) {
+  const Param p = param(key, double(lo), double(hi));
+  if (p.value != std::floor(p.value)) {
+    const YAML::Node v = node_[key]["value"];
+    fail(v, key + ".value", fmt::format("{} is not a whole number", v.Scalar()));
+  }
   return p;
 }
 

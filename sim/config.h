@@ -81,7 +81,10 @@ class Section {
   std::string text(const std::string& key, std::optional<std::string> def = {});
   std::string choice(const std::string& key, const std::vector<std::string>& choices,
                      std::optional<std::string> def = {});
+  // Always {value, source} or {value, calibrated: FIGURE_ID}: a bare number names no source.
   Param param(const std::string& key, double lo, double hi);
+  // A parameter counting whole things (bits, words, bytes): 32.5 is refused, not taken as 32.
+  Param integer_param(const std::string& key, int64_t lo, int64_t hi);
   Section section(const std::string& key);
   bool has(const std::string& key) const;
   // Errors on every key of this mapping that no reader asked for.

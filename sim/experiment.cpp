@@ -45,11 +45,11 @@ std::string experiment_kind(const std::string& file, const TreeSource* source) {
 
 models::AxisFifoIpParams load_axis_fifo(Section s, double stream_clock_hz) {
   models::AxisFifoIpParams p;
-  p.tx_depth_words = static_cast<uint32_t>(s.param("tx_depth_words", 16, 1 << 20).value);
-  p.rx_depth_words = static_cast<uint32_t>(s.param("rx_depth_words", 16, 1 << 20).value);
+  p.tx_depth_words = static_cast<uint32_t>(s.integer_param("tx_depth_words", 16, 1 << 20).value);
+  p.rx_depth_words = static_cast<uint32_t>(s.integer_param("rx_depth_words", 16, 1 << 20).value);
   p.rx_cut_through = s.choice("receive", {"store_and_forward", "cut_through"}, "store_and_forward") == "cut_through";
   if (p.rx_cut_through || s.has("rx_full_threshold_words")) {
-    p.rx_full_threshold_words = static_cast<uint32_t>(s.param("rx_full_threshold_words", 1, p.rx_depth_words - 1).value);
+    p.rx_full_threshold_words = static_cast<uint32_t>(s.integer_param("rx_full_threshold_words", 1, p.rx_depth_words - 1).value);
   }
   p.stream_clock_hz = stream_clock_hz;
   s.finish();
@@ -119,7 +119,7 @@ Platform load_platform(const std::string& file, const TreeSource* source) {
     Section x = root.section("xillybus");
     p.has_xillybus = true;
     // Any width the framework's streams have (8 to 1024 bits); the data sheet's are fewer.
-    p.xillybus.stream_width_bits = static_cast<int>(x.param("stream_width_bits", 8, 1024).value);
+    p.xillybus.stream_width_bits = static_cast<int>(x.integer_param("stream_width_bits", 8, 1024).value);
     if (p.xillybus.stream_width_bits != 8 && p.xillybus.stream_width_bits != 16 && p.xillybus.stream_width_bits != 32)
       x.refuse(YAML::Node(), "stream_width_bits",
              fmt::format("{} bits: Xillybus's revision A cores (Zynq's) take 8-, 16- or 32-bit streams", p.xillybus.stream_width_bits));
@@ -128,7 +128,7 @@ Platform load_platform(const std::string& file, const TreeSource* source) {
     p.xillybus.copy_bytes_per_s = x.param("copy_mb_s", 0.001, 1e5).value * 1e6;
     p.xillybus.pl_fifo_words = static_cast<size_t>(x.integer("pl_fifo_words", 2, 1 << 20));
     p.xillybus.dma_buffer_bytes = static_cast<size_t>(x.integer("dma_buffer_bytes", 4, 1 << 30));
-    p.xillybus.buffer_bytes = static_cast<size_t>(x.param("buffer_bytes", 4, double(p.xillybus.dma_buffer_bytes)).value);
+    p.xillybus.buffer_bytes = static_cast<size_t>(x.integer_param("buffer_bytes", 4, int64_t(p.xillybus.dma_buffer_bytes)).value);
     p.xillybus.register_write_s = x.param("register_write_ns", 0, 1e6).value * 1e-9;
     p.xillybus.interrupt_s = x.param("interrupt_us", 0, 1e6).value * 1e-6;
     p.xillybus.wakeup_s = x.param("wakeup_us", 0, 1e6).value * 1e-6;
@@ -138,8 +138,8 @@ Platform load_platform(const std::string& file, const TreeSource* source) {
   if (root.has("axi_dma")) {
     Section d = root.section("axi_dma");
     p.has_axi_dma = true;
-    p.axi_dma.length_bits = static_cast<int>(d.param("length_bits", 8, 26).value);
-    p.axi_dma.stream_width_bits = static_cast<int>(d.param("stream_width_bits", 8, 1024).value);
+    p.axi_dma.length_bits = static_cast<int>(d.integer_param("length_bits", 8, 26).value);
+    p.axi_dma.stream_width_bits = static_cast<int>(d.integer_param("stream_width_bits", 8, 1024).value);
     if (p.axi_dma.stream_width_bits & (p.axi_dma.stream_width_bits - 1))
       d.refuse(YAML::Node(), "stream_width_bits",
              fmt::format("{} bits: PG021's Stream Data Width is 8, 16, 32, 64, 128, 256, 512 or 1024", p.axi_dma.stream_width_bits));

@@ -131,6 +131,14 @@ void set_path(YAML::Node root, const std::vector<std::string>& path, const YAML:
     if (!n[path[i]].IsMap()) n[path[i]] = YAML::Node(YAML::NodeType::Map);
     n.reset(n[path[i]]);
   }
+  // A model parameter stays {value, source}: the platform loader refuses a bare number.
+  if (const YAML::Node old = n[path.back()]; old.IsMap() && old["value"].IsDefined()) {
+    YAML::Node p(YAML::NodeType::Map);
+    p["value"] = YAML::Clone(value);
+    p["source"] = "the sweep's value";
+    n[path.back()] = p;
+    return;
+  }
   n[path.back()] = YAML::Clone(value);
 }
 

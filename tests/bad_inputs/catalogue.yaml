@@ -91,6 +91,18 @@
   exit: 2
   message: 'workload\.hall_m 9: no room for 8 exhibits clear of the walk \(0 placed\)'
 
+- name: platform_width_not_whole
+  files:
+    platforms/zedboard.yaml: {copy: configs/platforms/zedboard.yaml, replace: [['stream_width_bits: {value: 32, source: "PG021', 'stream_width_bits: {value: 32.5, source: "PG021']]}
+  args: [run, experiments/cabanes2019.yaml, --out, out]
+  exit: 2
+  message: 'platforms/zedboard\.yaml:111:\d+: axi_dma\.stream_width_bits\.value: 32\.5 is not a whole number'
+- name: platform_param_bare
+  files:
+    platforms/zedboard.yaml: {copy: configs/platforms/zedboard.yaml, replace: [['stream_width_bits: {value: 32, source: "PG021: Stream Data Width (8 to 1024 bits); the block design''s kernels take 32-bit words"}', 'stream_width_bits: 32']]}
+  args: [run, experiments/cabanes2019.yaml, --out, out]
+  exit: 2
+  message: 'platforms/zedboard\.yaml:111:22: axi_dma\.stream_width_bits: a parameter is \{value, source'
 - name: offload_option_out_of_range
   files: {experiments/o.yaml: {copy: configs/experiments/offload.yaml, replace: [['kernel: edt ', 'kernel: og '], ['{grid: 32}', '{grid: 129}']]}}
   args: [run, experiments/o.yaml, --out, out]
