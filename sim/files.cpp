@@ -23,20 +23,31 @@ namespace fs = std::filesystem;
 void write_file_atomic(const fs::path& path, const std::string& text) {
   const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot write " + tmp.string());
+  if (fd < 0) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp.string(), std::strerror(errno)));
+  // A failed write (a full disk) takes its temporary with it: nothing half-written stays.
+  auto fail = [&](bool open) {
+    const int err = errno;
+    if (open) ::close(fd);
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(fmt::format("cannot write {}: {}", path.string(), std::strerror(err ? err : EIO)));
+  };
   size_t done = 0;
   while (done < text.size()) {
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n <= 0) {
-      ::close(fd);
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail(true);
     done += size_t(n);
   }
   // Data reaches the disk before the name does: after a power loss the final name holds
   // either nothing or the whole text.
-  if (::fsync(fd) != 0 || ::close(fd) != 0) throw std::runtime_error("cannot write " + tmp.string());
-  fs::rename(tmp, path);
+  if (::fsync(fd) != 0) fail(true);
+  if (::close(fd) != 0) fail(false);
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(fmt::format("cannot write {}: {}", path.string(), ec.message()));
+  }
 }
 
 std::string read_file(const fs::path& path) {
@@ -63,6 +74,10 @@ void check_writable_dir(const std::string& option, const std::string& dir) {
   if (dir.empty()) throw sw::InputError(fmt::format("{}: an empty path names no directory", option));
   const fs::path p = output_path(dir);
   const auto st = fs::status(p, ec);
+  // A dangling symlink is no directory and cannot become one: the run's output would be
+  // renamed onto it only after the whole simulation, and fail there.
+  if (!fs::exists(st) && fs::is_symlink(fs::symlink_status(p, ec)))
+    throw sw::InputError(fmt::format("{} {}: a symlink to {}, which does not exist", option, dir, fs::read_symlink(p, ec).string()));
   if (fs::exists(st)) {
     if (!fs::is_directory(st)) throw sw::InputError(fmt::format("{} {}: exists and is not a directory", option, dir));
     if (::access(p.c_str(), W_OK) != 0) throw sw::InputError(fmt::format("{} {}: not writable", option, dir));

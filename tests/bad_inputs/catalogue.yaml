@@ -192,6 +192,11 @@
   args: [run, experiments/cabanes2019.yaml, --out, afile/below]
   exit: 2
   message: 'is not a writable directory'
+- name: out_is_a_dangling_symlink
+  symlinks: {gone: nosuch/dir}
+  args: [run, experiments/cabanes2019.yaml, --out, gone]
+  exit: 2
+  message: '--out gone: a symlink to nosuch/dir, which does not exist'
 - name: out_is_the_current_directory
   args: [run, experiments/cabanes2019.yaml, --out, .]
   exit: 2
