@@ -12,7 +12,7 @@ namespace {
 constexpr int kMaxWorkers = 512;
 volatile sig_atomic_t g_pids[kMaxWorkers];
 volatile sig_atomic_t g_signal = 0;
-struct sigaction g_old_term, g_old_int;
+struct sigaction g_old_term, g_old_int, g_old_hup;
 int g_guards = 0;
 
 void on_signal(int sig) {
@@ -24,7 +24,10 @@ void on_signal(int sig) {
 }  // namespace
 
 Interrupted::Interrupted(int sig)
-    : std::runtime_error(std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : ::strsignal(sig))),
+    : std::runtime_error(std::string("interrupted by ") + (sig == SIGINT    ? "SIGINT"
+                                                  : sig == SIGTERM ? "SIGTERM"
+                                                  : sig == SIGHUP  ? "SIGHUP"
+                                                                   : ::strsignal(sig))),
       signal(sig) {}
 
 WorkerSignals::WorkerSignals() {
@@ -36,12 +39,15 @@ WorkerSignals::WorkerSignals() {
   sa.sa_flags = 0;
   ::sigaction(SIGTERM, &sa, &g_old_term);
   ::sigaction(SIGINT, &sa, &g_old_int);
+  // A closed terminal's SIGHUP too: its default would end cosim and leave the workers running.
+  ::sigaction(SIGHUP, &sa, &g_old_hup);
 }
 
 WorkerSignals::~WorkerSignals() {
   if (--g_guards > 0) return;
   ::sigaction(SIGTERM, &g_old_term, nullptr);
   ::sigaction(SIGINT, &g_old_int, nullptr);
+  ::sigaction(SIGHUP, &g_old_hup, nullptr);
 }
 
 void WorkerSignals::add(pid_t pid) {
@@ -61,6 +67,7 @@ void WorkerSignals::remove(pid_t pid) {
 void WorkerSignals::in_worker() {
   ::signal(SIGTERM, SIG_DFL);
   ::signal(SIGINT, SIG_DFL);
+  ::signal(SIGHUP, SIG_DFL);
   for (int i = 0; i < kMaxWorkers; ++i) g_pids[i] = 0;
   g_guards = 0;
 }

@@ -1,5 +1,5 @@
-// Forked worker processes that end with cosim. While a WorkerSignals guard lives, SIGTERM
-// and SIGINT to cosim kill every registered worker; the code that waits on them reaps
+// Forked worker processes that end with cosim. While a WorkerSignals guard lives, SIGTERM,
+// SIGINT and SIGHUP to cosim kill every registered worker; the code that waits on them reaps
 // them and then throws Interrupted, so that destructors remove what was half-written
 // (staged directories, a point's temporary cache file) before cosim exits 128 + signal.
 #pragma once

@@ -363,6 +363,27 @@ TEST(Sweep, ReproduceSentSigtermKillsItsWorkersAndRemovesItsStagedOutput) {
   for (const auto& e : fs::directory_iterator(d)) EXPECT_EQ(e.path().filename().string().rfind("r", 0), std::string::npos) << e.path();
 }
 
+// A closed terminal's SIGHUP as SIGTERM: the workers die with cosim (they once outlived it).
+TEST(Sweep, SighupKillsAndReapsTheWorkersOfASweepAndOfReproduce) {
+  const fs::path d = scratch();
+  const std::string f = sweep_file("axes:\n  workload.points: {from: 200000, to: 400000, step: 50000}\n");
+  const pid_t sweep = start_cosim({"sweep", f, "--out", (d / "o").string(), "-j2"}, d / "err");
+  const auto [status, workers] = signal_with_workers(sweep, 2, SIGHUP);
+  ASSERT_EQ(workers.size(), 2u) << slurp(d / "err");
+  ASSERT_TRUE(WIFEXITED(status)) << slurp(d / "err");
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGHUP);
+  EXPECT_NE(slurp(d / "err").find("cosim: interrupted by SIGHUP\n"), std::string::npos) << slurp(d / "err");
+  for (pid_t w : workers) EXPECT_NE(::kill(w, 0), 0) << "worker " << w << " outlived the sweep";
+  EXPECT_FALSE(fs::exists(d / "o/points.csv"));
+  const pid_t rep = start_cosim({"reproduce", "--out", (d / "r").string()}, d / "err");
+  const auto [rstatus, rworkers] = signal_with_workers(rep, 1, SIGHUP);
+  ASSERT_GE(rworkers.size(), 1u) << slurp(d / "err");
+  ASSERT_TRUE(WIFEXITED(rstatus)) << slurp(d / "err");
+  EXPECT_EQ(WEXITSTATUS(rstatus), 128 + SIGHUP) << slurp(d / "err");
+  for (pid_t w : rworkers) EXPECT_NE(::kill(w, 0), 0) << "worker " << w << " outlived reproduce";
+  for (const auto& e : fs::directory_iterator(d)) EXPECT_EQ(e.path().filename().string().rfind("r.", 0), std::string::npos) << e.path();
+}
+
 // Slurm's absence is told in one line before anything is submitted or written (the
 // cluster tests are in slurm_sweep_test.cpp).
 TEST(Sweep, SlurmBackendWithoutSlurmExitsTwoInOneLine) {
