@@ -1,14 +1,82 @@
 #include "sim/kernels.h"
 
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <filesystem>
 #include <set>
 
 #include <fmt/format.h>
 
 #include "sim/config.h"
+#include "sim/experiment.h"
+#include "sim/workers.h"
 
 namespace sim {
 namespace fs = std::filesystem;
+
+std::string golden_label(const std::string& variant) {
+  const KernelDescriptor d = kernel_descriptor(variant);
+  std::string files;
+  for (const auto& g : d.golden_sources) {
+    const fs::path rel = fs::path(g).lexically_relative(COSIM_SOURCE_DIR);
+    files += (files.empty() ? "" : ", ") + (rel.empty() || *rel.begin() == ".." ? g : rel.string());
+  }
+  return fmt::format("kernel {}'s golden model ({})", d.name, files);
+}
+
+models::Bytes golden_output(const std::string& who, models::GoldenModel golden, const models::Bytes& input,
+                            const models::KernelCall& call) {
+  int p[2];
+  if (::pipe(p) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    WorkerSignals::in_worker();
+    ::close(p[0]);
+    // 'O' and the bytes, or 'E' and what it threw.
+    std::string out;
+    try {
+      const models::Bytes b = golden(input, call);
+      out = "O" + std::string(b.begin(), b.end());
+    } catch (const std::exception& x) {
+      out = std::string("E") + x.what();
+    } catch (...) {
+      out = "Ea non-standard exception";
+    }
+    for (size_t done = 0; done < out.size();) {
+      const ssize_t n = ::write(p[1], out.data() + done, out.size() - done);
+      if (n <= 0) ::_exit(1);
+      done += size_t(n);
+    }
+    ::_exit(0);
+  }
+  ::close(p[1]);
+  WorkerSignals::add(pid);
+  std::string text;
+  char buf[65536];
+  for (ssize_t n; (n = ::read(p[0], buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR);)
+    if (n > 0) text.append(buf, size_t(n));
+  ::close(p[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  WorkerSignals::remove(pid);
+  WorkerSignals::check();
+  const std::string fault = "simulation fault: " + who;
+  if (WIFSIGNALED(status))
+    throw SimulationFault(fmt::format("{} crashed ({}) on a {}-byte input", fault, ::strsignal(WTERMSIG(status)), input.size()));
+  if (text.empty() || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw SimulationFault(fmt::format("{} ended without an answer (exit status {})", fault, WEXITSTATUS(status)));
+  if (text[0] == 'E') throw SimulationFault(fmt::format("{} failed: {}", fault, text.substr(1)));
+  const models::Bytes out(text.begin() + 1, text.end());
+  // A kernel answers every packet with one: nothing expected would be waited for until the
+  // time limit.
+  if (out.empty()) throw SimulationFault(fmt::format("{} returned no bytes for a {}-byte input", fault, input.size()));
+  return out;
+}
 
 const models::KernelEntry& kernel_entry(const std::string& variant) {
   std::set<std::string> names;

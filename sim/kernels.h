@@ -20,6 +20,14 @@ KernelDescriptor kernel_descriptor(const std::string& variant);
 KernelBuild resource_build(const std::string& variant);
 // Every (variant, family) whose resources its descriptor says are committed.
 std::vector<std::pair<std::string, std::string>> committed_resource_builds();
+// The golden model's answer to `input`, computed in a child process so that a crash is
+// told as the golden model's. A crash, an exception or no bytes are a SimulationFault, at
+// once, naming `who` (golden_label()): once they were "a simulation process died" and a
+// deadlock minutes later.
+models::Bytes golden_output(const std::string& who, models::GoldenModel golden, const models::Bytes& input,
+                            const models::KernelCall& call);
+// "kernel og's golden model (kernels/og/golden.cpp)".
+std::string golden_label(const std::string& variant);
 // A table of the declared kernels: variants, ports and widths, completion, golden model,
 // and for each declared family whether its resources are committed for the current RTL.
 std::string list_kernels(const ResourceCache& cache);

@@ -135,7 +135,7 @@ Input make_input(const OffloadExperiment& e, const models::StreamKernel& k) {
   } catch (const models::InputTooLarge& x) {
     throw Infeasible(x.what(), {"offload.words", "offload.options", "offload.kernel"}, x.what());
   }
-  r.expected = e.reference_file.empty() ? entry.golden(r.bytes, call) : read_stream_file(e.reference_file, call.out_width_bits);
+  r.expected = e.reference_file.empty() ? golden_output(golden_label(e.kernel), entry.golden, r.bytes, call) : read_stream_file(e.reference_file, call.out_width_bits);
   return r;
 }
 
