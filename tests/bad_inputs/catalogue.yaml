@@ -141,6 +141,18 @@
   args: [lidar-server, --port, "0", --dataset, bad.log]
   exit: 2
   message: 'bad\.log:1: range 1 is negative \(-inf\)'
+- name: carmen_line_of_6_mb
+  files:
+    scans.log: {repeat: "1 ", times: 3000000}
+    experiments/s.yaml: {copy: configs/experiments/nus2024.yaml, replace: [['scans: synthetic', 'scans: ../scans.log']]}
+  args: [run, experiments/s.yaml, --out, out]
+  exit: 2
+  message: 'scans\.log:1: a line of more than 4196352 bytes, longer than a scan of 65536 beams makes'
+- name: dataset_line_of_6_mb
+  files: {long.csv: {repeat: "1,", times: 3000000}}
+  args: [lidar-server, --port, "0", --dataset, long.csv]
+  exit: 2
+  message: 'long\.csv:1: a line of more than 4196352 bytes'
 - name: csv_nan_range
   files: {bad.csv: "nan\n"}
   args: [lidar-server, --port, "0", --dataset, bad.csv]
