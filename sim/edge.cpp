@@ -111,6 +111,7 @@ int run_edge_server(const EdgeServerOptions& o) {
   sigset_t set;
   std::thread stopper = stop_on_signal(server, set);
   int port = o.port == 0 ? server.bind_to_any_port(o.bind) : (server.bind_to_port(o.bind, o.port) ? o.port : -1);
+  if (port >= 0) listen_with_system_backlog(server);
   if (port < 0) {
     fmt::print(stderr, "cosim: edge-server: cannot listen on {}:{}\n", o.bind, o.port);
     pthread_kill(stopper.native_handle(), SIGTERM);

@@ -86,6 +86,7 @@ int run_lidar_server(const LidarServerOptions& o) {
   } else if (!server.bind_to_port(o.bind, port)) {
     port = -1;
   }
+  if (port >= 0) listen_with_system_backlog(server);
   if (port < 0) {
     fmt::print(stderr, "cosim: lidar-server: cannot listen on {}:{}\n", o.bind, o.port);
     pthread_kill(stopper.native_handle(), SIGTERM);

@@ -10,7 +10,10 @@
 #include <sys/time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <cstdio>
 #include <string>
 #include <thread>
 #include <vector>
@@ -124,6 +127,83 @@ TEST(SlowClients, ANegativeContentLengthIsA400AtOnce) {
     EXPECT_EQ(status_line(s.http_port, head + " HTTP/1.1\r\nHost: x\r\nContent-Length: 99999999999\r\n\r\n"),
               "HTTP/1.1 413 Payload Too Large")
         << kind;
+    EXPECT_EQ(s.stop(), 0);
+  }
+}
+
+// A header block is bounded in its fields' number and bytes: 431, for both servers (a
+// 16 MB block was read and answered 200).
+TEST(SlowClients, AHeaderBlockTooLargeIsA431) {
+  for (const char* kind : {"edge-server", "lidar-server"}) {
+    Server s(kind);
+    ASSERT_GT(s.http_port, 0);
+    const std::string head = std::string(kind) == "edge-server" ? "POST /scan?param=1" : "GET /?param=1";
+    std::string many = head + " HTTP/1.1\r\nHost: x\r\n";
+    for (int i = 0; i < 200; ++i) many += "X-" + std::to_string(i) + ": y\r\n";
+    EXPECT_EQ(status_line(s.http_port, many + "\r\n"), "HTTP/1.1 431 Request Header Fields Too Large") << kind;
+    std::string big = head + " HTTP/1.1\r\nHost: x\r\n";
+    for (int i = 0; i < 60; ++i) big += "X-" + std::to_string(i) + ": " + std::string(8000, 'y') + "\r\n";
+    EXPECT_EQ(status_line(s.http_port, big + "\r\n"), "HTTP/1.1 431 Request Header Fields Too Large") << kind;
+    // An ordinary request still passes the bound.
+    std::string fine = head + " HTTP/1.1\r\nHost: x\r\n";
+    for (int i = 0; i < 20; ++i) fine += "X-" + std::to_string(i) + ": " + std::string(100, 'y') + "\r\n";
+    EXPECT_NE(status_line(s.http_port, fine + "\r\n"), "HTTP/1.1 431 Request Header Fields Too Large") << kind;
+    EXPECT_EQ(s.stop(), 0);
+  }
+}
+
+// SIGTERM stops a server within its grace period, whatever its clients do: with fifty
+// dribbling their headers a byte a second, lidar-server once took 25 s.
+TEST(SlowClients, SigtermStopsTheServerWithinItsGrace) {
+  for (const char* kind : {"lidar-server", "edge-server"}) {
+    Server s(kind);
+    ASSERT_GT(s.http_port, 0);
+    const std::string request = "GET /?param=0001 HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: " + std::string(100, 'y') + "\r\n\r\n";
+    std::vector<int> fds;
+    for (int i = 0; i < 50; ++i) {
+      const int fd = connect_loopback(s.http_port);
+      ASSERT_GE(fd, 0);
+      fds.push_back(fd);
+    }
+    std::atomic<bool> stop{false};
+    std::thread dribble([&] {
+      for (size_t k = 0; k < request.size() && !stop; ++k) {
+        for (int fd : fds) (void)::send(fd, &request[k], 1, MSG_NOSIGNAL);
+        for (int t = 0; t < 10 && !stop; ++t) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_EQ(s.stop(), 0) << kind;
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LT(took, 2 + 2.0) << kind << ": stopped after " << took << " s";  // kStopGraceS and a margin
+    stop = true;
+    dribble.join();
+    for (int fd : fds) ::close(fd);
+  }
+}
+
+// The listening socket's backlog is the system's, not httplib's 5.
+TEST(SlowClients, TheListenBacklogIsTheSystems) {
+  int somaxconn = 0;
+  if (FILE* f = std::fopen("/proc/sys/net/core/somaxconn", "r")) {
+    if (std::fscanf(f, "%d", &somaxconn) != 1) somaxconn = 0;
+    std::fclose(f);
+  }
+  const int expected = std::min(somaxconn > 0 ? somaxconn : SOMAXCONN, SOMAXCONN);
+  for (const char* kind : {"lidar-server", "edge-server"}) {
+    Server s(kind);
+    ASSERT_GT(s.http_port, 0);
+    // ss -l gives a listening socket's backlog as its Send-Q.
+    const std::string cmd = "ss -ltnH 'sport = :" + std::to_string(s.http_port) + "'";
+    FILE* p = ::popen(cmd.c_str(), "r");
+    ASSERT_TRUE(p);
+    char state[32] = {0};
+    int recv_q = -1, send_q = -1;
+    const int got = std::fscanf(p, "%31s %d %d", state, &recv_q, &send_q);
+    ::pclose(p);
+    ASSERT_EQ(got, 3) << cmd;
+    EXPECT_EQ(send_q, expected) << kind;
     EXPECT_EQ(s.stop(), 0);
   }
 }
