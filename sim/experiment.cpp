@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 #include <systemc>
@@ -547,16 +548,27 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
   const uint64_t hw_bs = mark["bs.done"] - mark["bs.start"];
 
   const uint64_t sw_total = sw_seg_ps + sw_bs_ps, hw_total = hw_og + hw_pf + hw_bs;
+  // Occupied cells hold a point (the active ones are those of them whose heights span more
+  // than the threshold); distinct boxes are those a point was assigned to.
+  std::set<size_t> occupied;
+  for (const sw::Point& q : cloud) {
+    const int32_t cx = sw::cell_of(q.x, e.seg.width, e.seg.grid_w), cy = sw::cell_of(q.y, e.seg.height, e.seg.grid_h);
+    if (cx >= 0 && cy >= 0) occupied.insert(size_t(cy) * size_t(e.seg.grid_w) + size_t(cx));
+  }
+  std::set<uint32_t> distinct_boxes;
+  for (const auto& b : boxes) distinct_boxes.insert(b.box);
   json s;
   s["experiment"] = e.name;
   s["platform"] = e.platform.name;
   s["workload"] = {{"cloud", e.cloud == "synthetic" ? "synthetic" : fs::path(e.cloud).filename().string()},
                    {"points", cloud.size()},
                    {"kept_points", kept.size()},
+                   {"occupied_cells", occupied.size()},
                    {"active_cells", std::count(grid.active.begin(), grid.active.end(), 1)},
                    {"box_slicing_input", e.box_slicing_input},
                    {"box_slicing_points", bs_in.size()},
-                   {"box_assignments", boxes.size()}};
+                   {"box_assignments", boxes.size()},
+                   {"distinct_boxes", distinct_boxes.size()}};
   s["figures"] = {
       {"sw.og_pf_ms", ms(sw_seg_ps)}, {"sw.bs_ms", ms(sw_bs_ps)}, {"sw.total_ms", ms(sw_total)},
       {"hw.og_ms", ms(hw_og)}, {"hw.pf_ms", ms(hw_pf)}, {"hw.bs_ms", ms(hw_bs)},

@@ -10,6 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/experiment.h"
+#include "sw/pointcloud.h"
+#include "sw/segmentation.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -86,6 +90,37 @@ TEST(Cli, SmallRunMatchesGoldenSummary) {
   ASSERT_EQ(cosim("run tests/golden/small.yaml --out " + out.string()), 0);
   EXPECT_EQ(slurp(out / "summary.json"), slurp("tests/golden/small.summary.json"))
       << "regenerate with scripts/update-golden.sh if the change is intended";
+}
+
+// The segmentation's summary counts the cells holding a point (besides the active ones)
+// and the distinct boxes points were assigned to, as counted here from the same scene.
+TEST(Cli, TheSegmentationSummaryCountsOccupiedCellsAndDistinctBoxes) {
+  const fs::path out = fs::temp_directory_path() / "cosim-run-counts";
+  ASSERT_EQ(cosim("run tests/golden/small.yaml --out " + out.string()), 0);
+  const auto w = nlohmann::json::parse(slurp(out / "summary.json"))["workload"];
+  const sim::Experiment e = sim::load_experiment("tests/golden/small.yaml");
+  sw::SceneParams scene = e.scene;
+  scene.width = e.seg.width;
+  scene.height = e.seg.height;
+  const sw::PointCloud cloud = sw::synthetic_scene(scene);
+  std::vector<bool> occupied(size_t(e.seg.grid_w * e.seg.grid_h), false);
+  for (const auto& q : cloud) {
+    const int cx = sw::cell_of(q.x, e.seg.width, e.seg.grid_w), cy = sw::cell_of(q.y, e.seg.height, e.seg.grid_h);
+    if (cx >= 0 && cy >= 0) occupied[size_t(cy * e.seg.grid_w + cx)] = true;
+  }
+  const sw::Grid grid = sw::occupancy_grid(cloud, e.seg);
+  sw::PointCloud kept;
+  for (uint32_t i : sw::filter_points(cloud, grid, e.seg)) kept.push_back(cloud[i]);
+  std::vector<uint32_t> boxes;
+  for (const auto& b : sw::slice_boxes(kept, e.seg)) boxes.push_back(b.box);
+  std::sort(boxes.begin(), boxes.end());
+  const size_t distinct = size_t(std::unique(boxes.begin(), boxes.end()) - boxes.begin());
+  ASSERT_TRUE(w.contains("occupied_cells")) << w.dump();
+  ASSERT_TRUE(w.contains("distinct_boxes")) << w.dump();
+  EXPECT_EQ(w["occupied_cells"].get<size_t>(), size_t(std::count(occupied.begin(), occupied.end(), true)));
+  EXPECT_EQ(w["distinct_boxes"].get<size_t>(), distinct);
+  EXPECT_GT(w["occupied_cells"].get<size_t>(), w["active_cells"].get<size_t>());
+  EXPECT_LT(w["distinct_boxes"].get<size_t>(), w["box_assignments"].get<size_t>());
 }
 
 TEST(Cli, TimeLimitIsASimulationFault) {
