@@ -23,6 +23,7 @@
 #include "sim/kernels.h"
 #include "sim/report.h"
 #include "sim/sweep.h"
+#include "sim/trajectories.h"
 #include "sim/workers.h"
 #include "sw/accelerated.h"
 
@@ -118,6 +119,11 @@ int sc_main(int argc, char** argv) {
   auto* krn = app.add_subcommand("kernels", "list the declared kernels (kernels/*/kernel.yaml): variants, ports, resources");
   krn->add_flag("--resource-builds", list_resource_builds,
                 "print VARIANT FAMILY for every build whose resources its descriptor says are committed");
+  std::string score_trajectory, score_relations;
+  auto* scr = app.add_subcommand("score", "score a trajectory (TUM, a run's trajectory.tum) against reference relations "
+                                          "(Kuemmerle et al. 2009: t1 t2 x y z roll pitch yaw a line)");
+  scr->add_option("trajectory", score_trajectory, "TUM file: t x y z qx qy qz qw a line")->required();
+  scr->add_option("relations", score_relations, "relations file")->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -177,6 +183,10 @@ int sc_main(int argc, char** argv) {
       if (failed < 0) return 0;  // submitted, not waited for
       if (failed) fmt::print(stderr, "cosim: {} of {} points failed (see {}/summary.md)\n", failed, s.points.size(), out);
       return failed ? 1 : 0;
+    }
+    if (*scr) {
+      fmt::print("{}\n", sim::score_relations(sim::read_relations(score_relations), sim::read_tum(score_trajectory)).dump(2));
+      return 0;
     }
     if (*srv) return sim::run_lidar_server(lidar);
     if (*edge_srv) return sim::run_edge_server(edge_opts);

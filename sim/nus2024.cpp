@@ -9,11 +9,13 @@
 
 #include "hls/edt.h"
 #include "sim/figure9.h"
+#include "sim/files.h"
 #include "sim/lidar_server.h"
 #include "sim/desktop_builds.h"
 #include "sim/images.h"
 #include "sim/plots.h"
 #include "sim/progress.h"
+#include "sim/trajectories.h"
 #include "models/axi_dma.h"
 #include "models/edt_ip_model.h"
 #include "models/function_thread.h"
@@ -530,6 +532,15 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
     }
     write_map_png((fs::path(image_dir) / "map.png").string(), slam.map_points(), slam.trajectory(), reference_in_map);
     write_trajectory_plot(image_dir, slam.trajectory(), have_truth ? truth : std::vector<sw::Pose2>{});
+    // The estimate, and the odometry's dead reckoning it started from, with the log's
+    // timestamps, for the standard tools (TUM) and `cosim score` against relations.
+    auto timed = [&](const std::vector<sw::Pose2>& poses) {
+      std::vector<TimedPose> t;
+      for (size_t k = 0; k < poses.size() && k < log.scans.size(); ++k) t.push_back({log.scans[k].timestamp, poses[k]});
+      return t;
+    };
+    write_file_atomic(fs::path(image_dir) / "trajectory.tum", tum_text(timed(slam.trajectory())));
+    if (have_odometry) write_file_atomic(fs::path(image_dir) / "prior.tum", tum_text(timed(prior)));
   }
 
   // Software on each platform: the SLAM's counts, function by function.

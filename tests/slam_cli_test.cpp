@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sw/scans.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -156,6 +158,22 @@ TEST(SlamCli, OdometryNoiseOnARealLog) {
   }
   ASSERT_EQ(n, 40);
   EXPECT_NEAR(std::sqrt(sum / n), s["trajectory"]["ate_rmse_m"].get<double>(), 1e-5);
+  // Beside it, the estimate and the prior with the log's timestamps, in the TUM format.
+  const auto scans = sw::read_carmen(log).scans;
+  for (const char* f : {"trajectory.tum", "prior.tum"}) {
+    std::ifstream tum(out / f);
+    ASSERT_TRUE(tum) << f;
+    std::getline(tum, line);
+    EXPECT_EQ(line.rfind("# timestamp tx ty tz qx qy qz qw", 0), 0u) << f;
+    double t, tx, ty, tz, qx, qy, qz, qw;
+    int rows = 0;
+    while (tum >> t >> tx >> ty >> tz >> qx >> qy >> qz >> qw) {
+      EXPECT_NEAR(t, scans[size_t(rows)].timestamp, 1e-6) << f << " row " << rows;
+      EXPECT_NEAR(qz * qz + qw * qw, 1, 1e-6);
+      ++rows;
+    }
+    EXPECT_EQ(rows, 40) << f;
+  }
 }
 
 TEST(SlamCli, OdometryNoiseIsRefusedWhereItCannotApply) {
