@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "sim/lidar_server.h"
+
 #include "hls/edt.h"
 #include "hls/edt_doc.h"
 #include "sw/museum.h"
@@ -28,7 +30,7 @@ sw::ScanLog workload(const SlamExperiment& e) {
   if (e.data == "synthetic") {
     log = sw::synthetic_museum(e.museum).log;
   } else {
-    log = fs::path(e.data).extension() == ".log" ? sw::read_carmen(e.data) : sw::read_scan_csv(e.data);
+    log = read_dataset(e.data);
     if (int(log.scans.size()) > e.museum.scans) log.scans.resize(size_t(e.museum.scans));
   }
   if (e.odometry_noise) sw::add_odometry_noise(log, e.noise);

@@ -22,7 +22,8 @@ struct LidarServerOptions {
 
 // The data set named by --dataset: a CARMEN log when its extension is .log, a CSV of the
 // document's layout otherwise. The LIDAR server serves it; the edge server takes its
-// sensor model from the same file.
+// sensor model from the same file; the SLAM runs read their scans through it. A line longer
+// than a scan of 65536 beams makes is refused at its number before it is read.
 sw::ScanLog read_dataset(const std::string& path);
 // The body the document's server sends for a scan.
 std::string scan_as_text(const sw::Scan& s);

@@ -464,7 +464,7 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
   if (e.data == "synthetic") {
     log = sw::synthetic_museum(e.museum).log;
   } else {
-    log = fs::path(e.data).extension() == ".log" ? sw::read_carmen(e.data) : sw::read_scan_csv(e.data);
+    log = read_dataset(e.data);
     if (int(log.scans.size()) > e.museum.scans) log.scans.resize(size_t(e.museum.scans));
   }
   const bool have_odometry = !log.scans.empty() && log.scans.front().has_odometry;

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <memory>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -92,35 +91,6 @@ std::vector<float> ranges(const Fields& f, size_t first, long n, float no_return
 }
 
 constexpr long kMaxBeams = 1 << 16;
-// The longest line a scan of kMaxBeams beams makes: a ROBOTLASER1 line's ranges and as many
-// remissions, and its other fields, 32 bytes each at most. A longer line is no scan.
-constexpr size_t kMaxLineBytes = size_t(2 * kMaxBeams + 64) * 32;
-
-// A file's lines, none read past kMaxLineBytes: a line of gigabytes was once read whole,
-// then copied.
-class Lines {
- public:
-  Lines(std::istream& f, std::string path) : f_(f), path_(std::move(path)), buf_(new char[kMaxLineBytes + 1]) {}
-  // The next line into `text`; false at the end of the file.
-  bool next(std::string& text) {
-    f_.getline(buf_.get(), std::streamsize(kMaxLineBytes + 1));
-    const size_t got = size_t(f_.gcount());
-    ++line_;
-    if (f_.bad()) throw InputError(fmt::format("{}:{}: cannot be read", path_, line_));
-    if (f_.fail() && !f_.eof())
-      throw InputError(fmt::format("{}:{}: a line of more than {} bytes, longer than a scan of {} beams makes", path_,
-                                   line_, kMaxLineBytes, kMaxBeams));
-    if (f_.eof() && got == 0) return false;
-    text.assign(buf_.get(), f_.eof() ? got : got - 1);  // gcount counts the newline
-    return true;
-  }
-
- private:
-  std::istream& f_;
-  std::string path_;
-  std::unique_ptr<char[]> buf_;
-  size_t line_ = 0;
-};
 
 // FLASER n r1..rn x y theta odom_x odom_y odom_theta ipc_timestamp ipc_hostname logger_timestamp
 Scan flaser(const Fields& f, LidarGeometry& g) {
@@ -197,8 +167,7 @@ ScanLog read_scan_csv(const std::string& path, const LidarGeometry& geometry) {
   log.geometry = geometry;
   std::string text;
   size_t line = 0;
-  Lines lines(f, path);
-  while (lines.next(text)) {
+  while (std::getline(f, text)) {
     ++line;
     if (!text.empty() && text.back() == '\r') text.pop_back();
     if (text.find_first_not_of(" \t") == std::string::npos) continue;
@@ -232,8 +201,7 @@ ScanLog read_carmen(const std::string& path) {
   } flaser_lines, robotlaser_lines;
   std::string text;
   size_t line = 0;
-  Lines lines(f, path);
-  while (lines.next(text)) {
+  while (std::getline(f, text)) {
     ++line;
     std::istringstream is(text);
     std::string tag;
