@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "models/stream_kernel.h"
@@ -143,6 +144,69 @@ TEST(Offload, AnUnknownKernelIsRefusedAtItsPosition) {
   }
 }
 
+// A kernel's options are its descriptor's, each in its declared range, refused at load
+// with its position: the og's grid of 0, -5 or 129 once ran for ever.
+TEST(Offload, AKernelOptionOutOfItsDeclaredRangeIsRefusedAtItsPosition) {
+  TempDir t;
+  auto load = [&](const std::string& kernel, const std::string& options) -> std::string {
+    std::string yaml = slurp("configs/experiments/offload.yaml");
+    yaml = std::regex_replace(yaml, std::regex("kernel: edt "), "kernel: " + kernel + " ");
+    yaml = std::regex_replace(yaml, std::regex("options: \\{grid: 32\\}"), "options: " + options);
+    yaml = std::regex_replace(yaml, std::regex("platform: \\.\\./platforms/"), "platform: " + fs::absolute("configs/platforms").string() + "/");
+    std::ofstream(t.path / "offload.yaml") << yaml;
+    try {
+      sim::load_offload_experiment((t.path / "offload.yaml").string());
+    } catch (const sim::ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  for (const char* grid : {"0", "-5", "129", "99999999999999"})
+    EXPECT_NE(load("og", std::string("{grid: ") + grid + "}").find(std::string("offload.yaml:13:19: offload.options.grid: ") + grid +
+                                                                  " is out of range [1, 128]"),
+              std::string::npos)
+        << grid << ": " << load("og", std::string("{grid: ") + grid + "}");
+  EXPECT_EQ(load("og", "{grid: 128}"), "");
+  EXPECT_EQ(load("og", "{grid: 1}"), "");
+  EXPECT_NE(load("og", "{grid: 12.5}").find("offload.options.grid: expected an integer"), std::string::npos);
+  EXPECT_NE(load("og", "{gird: 32}").find("offload.yaml:13:13: offload.options.gird: unknown key (did you mean 'grid'?)"),
+            std::string::npos)
+      << load("og", "{gird: 32}");
+  // Another kernel's option is let be (a study sweeps offload.kernel over one base), a key
+  // no kernel declares is not.
+  EXPECT_EQ(load("edt", "{grid: 32}"), "");
+  EXPECT_NE(load("edt", "{sides: 32}").find("offload.options.sides: unknown key (did you mean 'grid'?)"), std::string::npos);
+  // Through the CLI: at once, exit 2, one line.
+  const std::string cmd = std::string(COSIM_BINARY) + " run " + (t.path / "offload.yaml").string() + " --out " +
+                          (t.path / "out").string() + " 2>" + (t.path / "err.txt").string();
+  load("og", "{grid: 0}");
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
+  EXPECT_NE(slurp(t.path / "err.txt").find("offload.options.grid: 0 is out of range [1, 128]"), std::string::npos)
+      << slurp(t.path / "err.txt");
+  EXPECT_FALSE(fs::exists(t.path / "out"));
+}
+
+// Every option a descriptor declares has a type, a range and a default within it.
+TEST(KernelDescriptor, OptionsAreDeclaredWithTypeAndRange) {
+  const auto og = sim::kernel_descriptor("og");
+  ASSERT_EQ(og.options.size(), 1u);
+  EXPECT_EQ(og.options[0].name, "grid");
+  EXPECT_EQ(og.options[0].min, 1);
+  EXPECT_EQ(og.options[0].max, 128);
+  EXPECT_EQ(og.options[0].def, 32);
+  EXPECT_NE(descriptor_error(std::string(kGood) + "options:\n  n: {type: integer, min: 4, max: 2, default: 3}\n")
+                .find("options.n.max: 2 is out of range"),
+            std::string::npos);
+  EXPECT_NE(descriptor_error(std::string(kGood) + "options:\n  n: {min: 1, max: 2, default: 1}\n").find("options.n.type"),
+            std::string::npos);
+  EXPECT_NE(descriptor_error(std::string(kGood) + "options:\n  n: {type: real, min: 1, max: 2, default: 1}\n").find("options.n.type"),
+            std::string::npos);
+  EXPECT_NE(descriptor_error(std::string(kGood) + "options:\n  n: {type: integer, min: 1, max: 2, default: 7}\n")
+                .find("options.n.default: 7 is out of range [1, 2]"),
+            std::string::npos);
+  EXPECT_EQ(descriptor_error(std::string(kGood) + "options:\n  n: {type: integer, min: 1, max: 2, default: 1}\n"), "");
+}
+
 // The FIR, written for this README's walk-through, through every integration on 32 bits,
 // and through the DMA on 64: its output is its golden model's (the run checks), and a
 // 64-bit beat carrying two samples takes the kernel half the cycles.
@@ -244,6 +308,53 @@ TEST(KernelGenerator, ACopiedExampleBuildsWithNoFrameworkEdit) {
       }
     }
   EXPECT_FALSE(std::regex_search(slurp("CMakeLists.txt"), std::regex("\\bfir\\b")));
+}
+
+// The README's recipe keeps the copy's top module: its Verilator model must still be its
+// own, or both archives define one class and the link silently takes the first.
+TEST(KernelGenerator, ACopyKeepingItsTopGetsItsOwnModel) {
+  TempDir t;
+  const fs::path mine = t.path / "kernels" / "myfir";
+  fs::create_directories(mine);
+  std::string yaml = slurp("kernels/fir/kernel.yaml");
+  yaml = std::regex_replace(yaml, std::regex("kernel: fir"), "kernel: myfir");
+  yaml = std::regex_replace(yaml, std::regex("\n  fir(64)?:"), "\n  myfir$1:");
+  yaml = std::regex_replace(yaml, std::regex("fir_kernel.sv"), fs::absolute("kernels/fir/fir_kernel.sv").string());
+  yaml = std::regex_replace(yaml, std::regex("golden.cpp"), fs::absolute("kernels/fir/golden.cpp").string());
+  std::ofstream(mine / "kernel.yaml") << yaml;
+  const fs::path out = t.path / "gen";
+  // Either order of the descriptors gives each model the same prefix.
+  for (const std::string& order : {"kernels/fir/kernel.yaml " + (mine / "kernel.yaml").string(),
+                                   (mine / "kernel.yaml").string() + " kernels/fir/kernel.yaml"}) {
+    const std::string cmd = std::string(COSIM_KERNELGEN) + " " + out.string() + " " + order;
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const std::string cmake = slurp(out / "kernels.cmake");
+    std::set<std::string> prefixes;
+    size_t models = 0;
+    const std::regex prefix("PREFIX (\\w+)");
+    for (std::sregex_iterator m(cmake.begin(), cmake.end(), prefix), end; m != end; ++m, ++models)
+      prefixes.insert((*m)[1]);
+    EXPECT_EQ(models, 4u) << cmake;
+    EXPECT_EQ(prefixes.size(), models) << cmake;
+    // The shipped kernel's model keeps its name.
+    EXPECT_NE(cmake.find("TOP_MODULE fir_kernel PREFIX Vfir_kernel INCLUDE_DIRS"), std::string::npos) << cmake;
+    EXPECT_NE(slurp(out / "myfir.binding.cpp").find("VerilatedKernel<Vfir_kernel_myfir>"), std::string::npos);
+  }
+}
+
+// kernelgen's only arguments are a folder and descriptors: --help is no folder.
+TEST(KernelGenerator, HelpPrintsTheUsageAndWritesNothing) {
+  TempDir t;
+  for (const char* arg : {"--help", "-h"}) {
+    const std::string cmd = "cd " + t.path.string() + " && " + COSIM_KERNELGEN + " " + arg + " >out.txt 2>err.txt";
+    EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << arg;
+    EXPECT_NE(slurp(t.path / "out.txt").find("usage: kernelgen OUT_DIR DESCRIPTOR"), std::string::npos) << arg;
+    EXPECT_FALSE(fs::exists(t.path / arg)) << arg;
+  }
+  const std::string bad = "cd " + t.path.string() + " && " + COSIM_KERNELGEN + " --out x >out.txt 2>err.txt";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
+  EXPECT_NE(slurp(t.path / "err.txt").find("kernelgen: unknown option --out"), std::string::npos) << slurp(t.path / "err.txt");
+  EXPECT_FALSE(fs::exists(t.path / "--out"));
 }
 
 // Inputs and references from files named in the experiment: the FIR's samples as .npy,

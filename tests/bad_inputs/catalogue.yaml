@@ -91,6 +91,24 @@
   exit: 2
   message: 'workload\.hall_m 9: no room for 8 exhibits clear of the walk \(0 placed\)'
 
+- name: platform_width_not_whole
+  files:
+    platforms/zedboard.yaml: {copy: configs/platforms/zedboard.yaml, replace: [['stream_width_bits: {value: 32, source: "PG021', 'stream_width_bits: {value: 32.5, source: "PG021']]}
+  args: [run, experiments/cabanes2019.yaml, --out, out]
+  exit: 2
+  message: 'platforms/zedboard\.yaml:111:\d+: axi_dma\.stream_width_bits\.value: 32\.5 is not a whole number'
+- name: platform_param_bare
+  files:
+    platforms/zedboard.yaml: {copy: configs/platforms/zedboard.yaml, replace: [['stream_width_bits: {value: 32, source: "PG021: Stream Data Width (8 to 1024 bits); the block design''s kernels take 32-bit words"}', 'stream_width_bits: 32']]}
+  args: [run, experiments/cabanes2019.yaml, --out, out]
+  exit: 2
+  message: 'platforms/zedboard\.yaml:111:22: axi_dma\.stream_width_bits: a parameter is \{value, source'
+- name: offload_option_out_of_range
+  files: {experiments/o.yaml: {copy: configs/experiments/offload.yaml, replace: [['kernel: edt ', 'kernel: og '], ['{grid: 32}', '{grid: 129}']]}}
+  args: [run, experiments/o.yaml, --out, out]
+  exit: 2
+  message: 'experiments/o\.yaml:13:19: offload\.options\.grid: 129 is out of range \[1, 128\]'
+
 # --- data files -------------------------------------------------------------------------
 - name: carmen_pose_1e308
   files:
@@ -123,6 +141,18 @@
   args: [lidar-server, --port, "0", --dataset, bad.log]
   exit: 2
   message: 'bad\.log:1: range 1 is negative \(-inf\)'
+- name: carmen_line_of_6_mb
+  files:
+    scans.log: {repeat: "1 ", times: 3000000}
+    experiments/s.yaml: {copy: configs/experiments/nus2024.yaml, replace: [['scans: synthetic', 'scans: ../scans.log']]}
+  args: [run, experiments/s.yaml, --out, out]
+  exit: 2
+  message: 'scans\.log:1: a line of more than 4196352 bytes, longer than a scan of 65536 beams makes'
+- name: dataset_line_of_6_mb
+  files: {long.csv: {repeat: "1,", times: 3000000}}
+  args: [lidar-server, --port, "0", --dataset, long.csv]
+  exit: 2
+  message: 'long\.csv:1: a line of more than 4196352 bytes'
 - name: csv_nan_range
   files: {bad.csv: "nan\n"}
   args: [lidar-server, --port, "0", --dataset, bad.csv]
@@ -174,6 +204,11 @@
   args: [run, experiments/cabanes2019.yaml, --out, afile/below]
   exit: 2
   message: 'is not a writable directory'
+- name: out_is_a_dangling_symlink
+  symlinks: {gone: nosuch/dir}
+  args: [run, experiments/cabanes2019.yaml, --out, gone]
+  exit: 2
+  message: '--out gone: a symlink to nosuch/dir, which does not exist'
 - name: out_is_the_current_directory
   args: [run, experiments/cabanes2019.yaml, --out, .]
   exit: 2
