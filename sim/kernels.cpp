@@ -105,6 +105,25 @@ KernelDescriptor single_input_kernel(Section& s, const std::string& key, const s
   return d;
 }
 
+std::map<std::string, int64_t> kernel_options(Section& s, const KernelDescriptor& d) {
+  std::map<std::string, int64_t> out;
+  if (s.has("options")) {
+    // The kernel's own options in the range its descriptor declares (a grid of 0 or 129
+    // once ran for ever). Another kernel's are let be, for a study sweeping the kernel
+    // over one base; a key no descriptor declares is refused, with the closest declared.
+    Section opts = s.section("options");
+    for (const KernelOption& k : d.options)
+      if (opts.has(k.name)) out[k.name] = opts.integer(k.name, k.min, k.max);
+    std::set<std::string> seen;
+    for (const auto& entry : models::registered_kernels())
+      if (seen.insert(entry.descriptor).second)
+        for (const KernelOption& k : load_kernel_descriptor(entry.descriptor).options) opts.has(k.name);
+    opts.finish();
+  }
+  for (const KernelOption& k : d.options) out.emplace(k.name, k.def);
+  return out;
+}
+
 KernelBuild resource_build(const std::string& variant) {
   const KernelDescriptor d = kernel_descriptor(variant);
   const KernelVariant& v = d.variant(variant);

@@ -2,6 +2,7 @@
 // generated it from its descriptor, models/stream_kernel.h) with its descriptor, the
 // resource build yosys synthesises for it, and the listing `cosim kernels` prints.
 #pragma once
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,9 @@ KernelDescriptor kernel_descriptor(const std::string& variant);
 // kernel declares it or it has other than one input stream (`feeder` says what feeds it).
 KernelDescriptor single_input_kernel(Section& s, const std::string& key, const std::string& variant,
                                      const std::string& feeder);
+// The `options` section of s for kernel d: its declared options in their ranges, the
+// declared defaults for those left out.
+std::map<std::string, int64_t> kernel_options(Section& s, const KernelDescriptor& d);
 // What yosys synthesises for the variant: its top, parameters and sources.
 KernelBuild resource_build(const std::string& variant);
 // Every (variant, family) whose resources its descriptor says are committed.

@@ -45,7 +45,7 @@ OffloadExperiment load_offload_experiment(const std::string& file, const TreeSou
   {
     Section o = root.section("offload");
     e.kernel = o.text("kernel");
-    single_input_kernel(o, "kernel", e.kernel, "offload");
+    const KernelDescriptor d = single_input_kernel(o, "kernel", e.kernel, "offload");
     e.integration = o.choice("integration", {"xillybus", "axis_fifo", "axi_dma", "axi_dma_acp"});
     e.integration_at = o.where(o.node()["integration"]);
     e.binding = o.choice("binding", {"direct", "tlm"}, "direct");
@@ -53,20 +53,7 @@ OffloadExperiment load_offload_experiment(const std::string& file, const TreeSou
       o.refuse(YAML::Node(), "binding", "Xillybus is reached through device files here, not a memory-mapped bus: direct only");
     e.words = static_cast<uint64_t>(o.integer("words", 8, 1 << 24));
     e.seed = static_cast<uint64_t>(o.integer("seed", 0, INT64_MAX, 1));
-    if (o.has("options")) {
-      // The kernel's own options in the range its descriptor declares (a grid of 0 or 129
-      // once ran for ever). Another kernel's are let be, for a study sweeping offload.kernel
-      // over one base; a key no descriptor declares is refused, with the closest declared.
-      Section opts = o.section("options");
-      for (const KernelOption& k : d.options)
-        if (opts.has(k.name)) e.options[k.name] = opts.integer(k.name, k.min, k.max);
-      std::set<std::string> seen;
-      for (const auto& entry : models::registered_kernels())
-        if (seen.insert(entry.descriptor).second)
-          for (const KernelOption& k : load_kernel_descriptor(entry.descriptor).options) opts.has(k.name);
-      opts.finish();
-    }
-    for (const KernelOption& k : d.options) e.options.emplace(k.name, k.def);
+    e.options = kernel_options(o, d);
     const fs::path here = fs::path(file).parent_path();
     const models::KernelEntry& k = kernel_entry(e.kernel);
     for (auto [key, path] : {std::pair<const char*, std::string*>{"input", &e.input_file}, {"reference", &e.reference_file}})

@@ -108,12 +108,7 @@ StreamLoop load_stream_loop(const std::string& file, const TreeSource* source) {
       l.refuse(YAML::Node(), "kernel", fmt::format("{} needs an input generator and a golden model for the loop", e.kernel));
     e.words = uint64_t(l.integer("words", 8, 1 << 24));
     e.seed = uint64_t(l.integer("seed", 0, INT64_MAX, 1));
-    if (l.has("options")) {
-      Section o = l.section("options");
-      for (auto it = o.node().begin(); it != o.node().end(); ++it)
-        e.options[it->first.Scalar()] = o.integer(it->first.Scalar(), INT64_MIN, INT64_MAX);
-      o.finish();
-    }
+    e.options = kernel_options(l, d);
     e.work = load_work(l, "work");
     e.consume = load_work(l, "consume");
     e.overlap = l.boolean("overlap", false);
@@ -159,10 +154,7 @@ json run_stream_loop(const StreamLoop& e, const RunOptions& o) {
     } catch (const models::InputTooLarge& x) {
       throw Infeasible(x.what(), {"loop.words", "loop.options", "loop.kernel"}, x.what());
     }
-    expected.push_back(entry.golden(inputs.back(), call));
-    if (expected.back().empty())
-      throw SimulationFault(fmt::format("simulation fault: {}'s golden model answered nothing for iteration {}'s input",
-                                        e.kernel, i + 1));
+    expected.push_back(golden_output(golden_label(e.kernel), entry.golden, inputs.back(), call));
     max_bytes = std::max({max_bytes, inputs.back().size(), expected.back().size()});
   }
   if (e.attach.integration == "axis_fifo" && !e.attach.fifo.rx_cut_through &&
