@@ -156,6 +156,11 @@ target_compile_definitions(cosim_slow_tests PRIVATE COSIM_BINARY="$<TARGET_FILE:
 gtest_discover_tests(cosim_slow_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS slow TIMEOUT 7200)
 
+# A kernel and an application from a folder outside the repository, built into a second
+# build tree (tests/out_of_tree.sh): minutes of compiling, so label slow.
+add_test(NAME OutOfTree.KernelAndApplicationThroughFifoAndDma COMMAND ${CMAKE_SOURCE_DIR}/tests/out_of_tree.sh)
+set_tests_properties(OutOfTree.KernelAndApplicationThroughFifoAndDma PROPERTIES LABELS slow TIMEOUT 3600)
+
 # Sweeps through a real Slurm: a one-node cluster on this machine (scripts/slurm-local.sh),
 # started before these tests and stopped after them. In the default suite: a cluster
 # that cannot start fails Slurm.ClusterStarts, and with it every test that needs it.
