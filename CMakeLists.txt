@@ -203,6 +203,13 @@ target_link_libraries(sw_reference_run PRIVATE cosim_sw)
 # sw/ as ARM code (label arm): scripts/build.sh cross-builds it into build/cross-TARGET
 # (measure/CMakeLists.txt); its unit tests run under qemu-user, and its reference run must
 # print what the host build prints.
+# The default suite runs the reference run and every unit test but three long SLAM runs
+# (the Intel log twice, the synthetic walk): under QEMU they took 97 % of the unit
+# tests' time (890 of 920 s on this loaded machine, armhf). What they would check on ARM,
+# SLAM's arithmetic as ARM code, the reference run checks exactly (a 30-scan SLAM's
+# poses, byte for byte against the host's), and the host suite runs them natively. They
+# stay in the lane on demand, labelled arm and slow:  ctest --test-dir build -L arm
+set(arm_long_tests "Slam.ImprovesANoisyPriorOnTheIntelLog:Slam.FollowsTheSyntheticWalk:Slam.KeepsTheIntelLogsPerfectPrior")
 foreach(target armhf aarch64)
   if(target STREQUAL armhf)
     set(qemu qemu-arm)
@@ -210,7 +217,9 @@ foreach(target armhf aarch64)
     set(qemu qemu-aarch64)
   endif()
   set(cross ${CMAKE_BINARY_DIR}/cross-${target})
-  add_test(NAME arm.${target}.sw_tests COMMAND ${qemu} ${cross}/sw_tests)
+  add_test(NAME arm.${target}.sw_tests COMMAND ${qemu} ${cross}/sw_tests --gtest_filter=-${arm_long_tests})
+  add_test(NAME arm.${target}.sw_tests_long COMMAND ${qemu} ${cross}/sw_tests --gtest_filter=${arm_long_tests})
+  set_tests_properties(arm.${target}.sw_tests_long PROPERTIES LABELS "arm;slow" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   add_test(NAME arm.${target}.reference_run_equals_host
            COMMAND bash -c "diff <('$<TARGET_FILE:sw_reference_run>') <(${qemu} '${cross}/sw_reference_run')")
   set_tests_properties(arm.${target}.sw_tests arm.${target}.reference_run_equals_host PROPERTIES
