@@ -97,20 +97,31 @@ add_library(cosim_sw STATIC ${SW_SOURCES})
 target_link_libraries(cosim_sw PUBLIC fmt::fmt Eigen3::Eigen)
 
 # --- models/: SystemC models of the bus blocks, PS and PL ------------------------------
-# with the kernels' generated bindings and registry, and their golden models.
+# with the kernels' generated registry and their golden models. No Verilated code: the
+# bindings, the only sources that name a Verilated top, go into cosim_sim below, so that
+# the fuzz targets can link everything else without building a kernel.
 file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS models/*.cpp)
-add_library(cosim_models STATIC ${MODEL_SOURCES} ${COSIM_KERNEL_SOURCES})
-target_link_libraries(cosim_models PUBLIC cosim_sw cosim_hls PkgConfig::SYSTEMC ${COSIM_KERNEL_LIBRARIES} fmt::fmt)
+set(kernel_bindings ${COSIM_KERNEL_SOURCES})
+list(FILTER kernel_bindings INCLUDE REGEX "\\.binding\\.cpp$")
+set(kernel_golden_and_registry ${COSIM_KERNEL_SOURCES})
+list(FILTER kernel_golden_and_registry EXCLUDE REGEX "\\.binding\\.cpp$")
+add_library(cosim_models OBJECT ${MODEL_SOURCES} ${kernel_golden_and_registry})
+target_link_libraries(cosim_models PUBLIC cosim_sw cosim_hls PkgConfig::SYSTEMC fmt::fmt)
 
 # --- sim/: assembly from config, reports, the cosim CLI --------------------------------
 file(GLOB SIM_SOURCES CONFIGURE_DEPENDS sim/*.cpp)
 list(FILTER SIM_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
-add_library(cosim_sim STATIC ${SIM_SOURCES})
-target_link_libraries(cosim_sim PUBLIC cosim_models yaml-cpp nlohmann_json::nlohmann_json
+add_library(cosim_sim_objects OBJECT ${SIM_SOURCES})
+target_link_libraries(cosim_sim_objects PUBLIC cosim_models yaml-cpp nlohmann_json::nlohmann_json
                       fmt::fmt Threads::Threads PkgConfig::HTTPLIB xxhash)
-target_compile_definitions(cosim_sim PUBLIC COSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+target_compile_definitions(cosim_sim_objects PUBLIC COSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            COSIM_KERNELGEN="${kernelgen}")
-target_include_directories(cosim_sim PRIVATE /usr/include)  # <stb/stb_image_write.h>, libstb-dev
+target_include_directories(cosim_sim_objects PRIVATE /usr/include)  # <stb/stb_image_write.h>, libstb-dev
+# The simulator: models/ and sim/ (object libraries linked directly give their objects),
+# the kernels' bindings and their Verilated builds. One archive, because the registry
+# (in models) and the bindings name each other.
+add_library(cosim_sim STATIC ${kernel_bindings})
+target_link_libraries(cosim_sim PUBLIC cosim_sim_objects cosim_models ${COSIM_KERNEL_LIBRARIES})
 add_executable(cosim sim/main.cpp)
 target_link_libraries(cosim PRIVATE cosim_sim)
 
@@ -119,12 +130,18 @@ enable_testing()
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
 list(FILTER TEST_SOURCES EXCLUDE REGEX ".*/slurm_sweep_test\\.cpp$")  # its own binary, below
 add_executable(cosim_tests ${TEST_SOURCES} tests/sc_main_stub.cpp)
-target_link_libraries(cosim_tests PRIVATE cosim_sim GTest::gtest GTest::gtest_main)
-verilate(cosim_tests SOURCES tests/fp32_ops.sv TOP_MODULE fp32_ops PREFIX Vfp32_ops
+target_link_libraries(cosim_tests PRIVATE cosim_sim cosim_test_rtl GTest::gtest GTest::gtest_main)
+# The RTL blocks the tests drive directly, Verilated into a library of their own rather
+# than into cosim_tests: the build-time step that refreshes a verilate() call's file list
+# is an input of build.ninja, and as cosim_tests' step it waited for everything
+# cosim_tests links, so that any first Ninja run (scripts/fuzz.sh's of the fuzz targets
+# too) built every kernel before it could start.
+add_library(cosim_test_rtl STATIC)
+verilate(cosim_test_rtl SOURCES tests/fp32_ops.sv TOP_MODULE fp32_ops PREFIX Vfp32_ops
   INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl VERILATOR_ARGS -O3 -Wall -Wno-UNUSEDSIGNAL)
-verilate(cosim_tests SOURCES rtl/fp32_div_iter.sv TOP_MODULE fp32_div_iter PREFIX Vfp32_div_iter
+verilate(cosim_test_rtl SOURCES rtl/fp32_div_iter.sv TOP_MODULE fp32_div_iter PREFIX Vfp32_div_iter
   INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl VERILATOR_ARGS -O3 -Wall -Wno-UNUSEDSIGNAL)
-verilate(cosim_tests SOURCES rtl/int_div_iter.sv TOP_MODULE int_div_iter PREFIX Vint_div_iter
+verilate(cosim_test_rtl SOURCES rtl/int_div_iter.sv TOP_MODULE int_div_iter PREFIX Vint_div_iter
   INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl VERILATOR_ARGS -O3 -Wall -Wno-UNUSEDSIGNAL)
 target_compile_definitions(cosim_tests PRIVATE
   COSIM_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
@@ -161,10 +178,26 @@ gtest_discover_tests(cosim_slurm_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DIS
 add_test(NAME Scripts.Configure COMMAND bash ${CMAKE_SOURCE_DIR}/tests/scripts/configure_test.sh)
 
 # --- fuzz targets (COSIM_FUZZ): each a LLVMFuzzerTestOneInput over one input reader -----
+# They read, load and serve; none runs a kernel. So they link cosim_readers: cosim_sim's
+# objects with, in place of the bindings, a make_VARIANT per variant that throws. The
+# registry stays whole (loaders check kernel names against it), and building the fuzz
+# targets alone (scripts/fuzz.sh) verilates and compiles no kernel. A harness that did
+# reach a kernel would stop on the uncaught logic_error, a crash that names it.
 if(COSIM_FUZZ)
+  string(CONCAT no_kernels "// Generated by CMakeLists.txt (cosim_readers): the fuzz targets' stand-ins for the bindings.\n"
+                 "#include <stdexcept>\n#include \"models/stream_kernel.h\"\n\nnamespace cosim_kernels {\n")
+  foreach(lib ${COSIM_KERNEL_LIBRARIES})
+    string(REGEX REPLACE "^vk_" "" variant ${lib})
+    string(APPEND no_kernels "std::unique_ptr<models::StreamKernel> make_${variant}() {\n"
+           "  throw std::logic_error(\"${variant}: this build (cosim_readers) has no Verilated kernels\");\n}\n")
+  endforeach()
+  string(APPEND no_kernels "}  // namespace cosim_kernels\n")
+  file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/kernels/no_kernels.cpp CONTENT "${no_kernels}" @ONLY)
+  add_library(cosim_readers STATIC ${CMAKE_BINARY_DIR}/kernels/no_kernels.cpp)
+  target_link_libraries(cosim_readers PUBLIC cosim_sim_objects cosim_models)
   foreach(target scans cloud config sweep http)
     add_executable(fuzz_${target} tests/fuzz/fuzz_${target}.cpp tests/sc_main_stub.cpp)
-    target_link_libraries(fuzz_${target} PRIVATE cosim_sim)
+    target_link_libraries(fuzz_${target} PRIVATE cosim_readers)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
