@@ -7,10 +7,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/cmake-configure.sh
-configure . build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
+source scripts/steps.sh
+step configure configure . build -DCMAKE_BUILD_TYPE=Release
+step "build/" cmake --build build -j"$(nproc)"
 # sw/ as ARM code, for the arm tests (measure/CMakeLists.txt).
 for target in armhf aarch64; do
-  configure measure build/cross-$target -DCMAKE_TOOLCHAIN_FILE="$PWD/measure/toolchains/$target.cmake"
-  cmake --build build/cross-$target -j"$(nproc)"
+  step "cross-$target" configure measure build/cross-$target -DCMAKE_TOOLCHAIN_FILE="$PWD/measure/toolchains/$target.cmake"
+  step "cross-$target" cmake --build build/cross-$target -j"$(nproc)"
 done

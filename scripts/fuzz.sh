@@ -10,11 +10,12 @@
 # Each target's final line (execs, coverage) goes to build-asan/fuzz/TARGET.stats.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/steps.sh
 seconds=600
 if [ "${1:-}" = "--smoke" ]; then seconds=12; shift; elif [[ "${1:-}" =~ ^[0-9]+$ ]]; then seconds=$1; shift; fi
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(scans cloud config sweep http)
-scripts/build-asan.sh $(printf 'fuzz_%s ' "${targets[@]}")
+step "build-asan/ (fuzz targets)" scripts/build-asan.sh $(printf 'fuzz_%s ' "${targets[@]}")
 source scripts/sanitizer-env.sh
 mkdir -p build-asan/fuzz
 status=0
