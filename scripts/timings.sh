@@ -51,7 +51,13 @@ hits=$((hits1 - hits0)) misses=$((misses1 - misses0))
 printf '%s\n' "cold=$cold" "missing=$missing" "started='$started'" "load_before='$load_before'" \
   "load_after='$load_after'" "hits=$hits" "misses=$misses" > "$clone/timings.env"
 fi
-source "$clone/timings.env"
+# A run stopped before its end (--render of it) has no timings.env: the table says so.
+finished=true
+if [ -f "$clone/timings.env" ]; then
+  source "$clone/timings.env"
+else
+  finished=false cold=false missing=0 started=$(date -u -r "$clone/timings.tsv" '+%Y-%m-%d') load_before=? load_after=? hits=? misses=?
+fi
 
 mkdir -p "$repo/docs"
 python3 - "$clone" "$repo/docs/timings.md" <<EOF
@@ -74,10 +80,18 @@ L = ["# Timings of the README's two commands", "",
      f"- Machine: {cores} cores ({cpu}); load average before {'$load_before'}, after {'$load_after'}",
      "- ccache: " + ("empty (\`--cold\`): every compile ran, as on a fresh machine" if "$cold" == "true" else
                     "the machine's shared, warm cache: most compiles were cache hits, so the build steps are far below a fresh machine's") +
-                f" (during the run, machine-wide: {$hits} hits, {$misses} misses)",
+                f" (during the run, machine-wide: $hits hits, $misses misses)",
      "- Packages: " + ("all installed before the run: setup only checked them" if $missing == 0 else
                        f"{$missing} of setup.sh's packages were missing and were installed"),
-     "", "| command | step | seconds | outcome |", "|---|---|---:|---|"]
+     ]
+if "$finished" != "true":
+    L.append("- **Unfinished run**: it was stopped before its end; a step without a row below did not finish, and a command without a total did not finish")
+# What the person who ran it adds about the run (timings.note in the clone), verbatim.
+try:
+    L += ["- Note: " + l for l in open(f"{clone}/timings.note").read().splitlines() if l.strip()]
+except OSError:
+    pass
+L += ["", "| command | step | seconds | outcome |", "|---|---|---:|---|"]
 for (script, name), (secs, outcome) in rows.items():
     label = f"**{name}**" if name == "(total)" else name
     L.append(f"| {script} | {label} | {secs:.0f} | {outcome} |")
