@@ -97,25 +97,36 @@ add_library(cosim_sw STATIC ${SW_SOURCES})
 target_link_libraries(cosim_sw PUBLIC fmt::fmt Eigen3::Eigen)
 
 # --- models/: SystemC models of the bus blocks, PS and PL ------------------------------
-# with the kernels' generated bindings and registry, and their golden models.
+# with the kernels' generated registry and their golden models. No Verilated code: the
+# bindings, the only sources that name a Verilated top, go into cosim_sim below, so that
+# the fuzz targets can link everything else without building a kernel.
 file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS models/*.cpp)
-add_library(cosim_models STATIC ${MODEL_SOURCES} ${COSIM_KERNEL_SOURCES})
-target_link_libraries(cosim_models PUBLIC cosim_sw cosim_hls PkgConfig::SYSTEMC ${COSIM_KERNEL_LIBRARIES} fmt::fmt)
+set(kernel_bindings ${COSIM_KERNEL_SOURCES})
+list(FILTER kernel_bindings INCLUDE REGEX "\\.binding\\.cpp$")
+set(kernel_golden_and_registry ${COSIM_KERNEL_SOURCES})
+list(FILTER kernel_golden_and_registry EXCLUDE REGEX "\\.binding\\.cpp$")
+add_library(cosim_models OBJECT ${MODEL_SOURCES} ${kernel_golden_and_registry})
+target_link_libraries(cosim_models PUBLIC cosim_sw cosim_hls PkgConfig::SYSTEMC fmt::fmt)
 
 # --- sim/: assembly from config, reports, the cosim CLI --------------------------------
 file(GLOB SIM_SOURCES CONFIGURE_DEPENDS sim/*.cpp)
 list(FILTER SIM_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
-add_library(cosim_sim STATIC ${SIM_SOURCES})
-target_link_libraries(cosim_sim PUBLIC cosim_models yaml-cpp nlohmann_json::nlohmann_json
+add_library(cosim_sim_objects OBJECT ${SIM_SOURCES})
+target_link_libraries(cosim_sim_objects PUBLIC cosim_models yaml-cpp nlohmann_json::nlohmann_json
                       fmt::fmt Threads::Threads PkgConfig::HTTPLIB xxhash)
-target_compile_definitions(cosim_sim PUBLIC COSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+target_compile_definitions(cosim_sim_objects PUBLIC COSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            COSIM_KERNELGEN="${kernelgen}")
-target_include_directories(cosim_sim PRIVATE /usr/include)  # <stb/stb_image_write.h>, libstb-dev
+target_include_directories(cosim_sim_objects PRIVATE /usr/include)  # <stb/stb_image_write.h>, libstb-dev
+# The simulator: models/ and sim/ (object libraries linked directly give their objects),
+# the kernels' bindings and their Verilated builds. One archive, because the registry
+# (in models) and the bindings name each other.
+add_library(cosim_sim STATIC ${kernel_bindings})
+target_link_libraries(cosim_sim PUBLIC cosim_sim_objects cosim_models ${COSIM_KERNEL_LIBRARIES})
 # --- applications: each registers itself under its config's `kind:` (sim/application.h)
 # An OBJECT library, so that every application's registration is linked in although
-# nothing names it. Out-of-tree applications: -DCOSIM_APPLICATION_DIRS="apps;/my/apps",
-# whose */*.cpp are compiled in (an application's folder may also hold kernels, found
-# through COSIM_KERNEL_DIRS).
+# nothing names it; a target links it beside cosim_sim (or cosim_readers). Out-of-tree
+# applications: -DCOSIM_APPLICATION_DIRS="apps;/my/apps", whose */*.cpp are compiled in
+# (an application's folder may also hold kernels, found through COSIM_KERNEL_DIRS).
 set(COSIM_APPLICATION_DIRS "${CMAKE_SOURCE_DIR}/apps" CACHE STRING
     "Directories whose */*.cpp files are applications (;-separated)")
 set(APP_SOURCES)
@@ -125,7 +136,7 @@ foreach(dir ${COSIM_APPLICATION_DIRS})
   list(APPEND APP_SOURCES ${found})
 endforeach()
 add_library(cosim_apps OBJECT ${APP_SOURCES})
-target_link_libraries(cosim_apps PUBLIC cosim_sim)
+target_link_libraries(cosim_apps PRIVATE cosim_sim_objects)
 add_executable(cosim sim/main.cpp)
 target_link_libraries(cosim PRIVATE cosim_apps cosim_sim)
 
@@ -134,12 +145,18 @@ enable_testing()
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
 list(FILTER TEST_SOURCES EXCLUDE REGEX ".*/slurm_sweep_test\\.cpp$")  # its own binary, below
 add_executable(cosim_tests ${TEST_SOURCES} tests/sc_main_stub.cpp)
-target_link_libraries(cosim_tests PRIVATE cosim_apps cosim_sim GTest::gtest GTest::gtest_main)
-verilate(cosim_tests SOURCES tests/fp32_ops.sv TOP_MODULE fp32_ops PREFIX Vfp32_ops
+target_link_libraries(cosim_tests PRIVATE cosim_apps cosim_sim cosim_test_rtl GTest::gtest GTest::gtest_main)
+# The RTL blocks the tests drive directly, Verilated into a library of their own rather
+# than into cosim_tests: the build-time step that refreshes a verilate() call's file list
+# is an input of build.ninja, and as cosim_tests' step it waited for everything
+# cosim_tests links, so that any first Ninja run (scripts/fuzz.sh's of the fuzz targets
+# too) built every kernel before it could start.
+add_library(cosim_test_rtl STATIC)
+verilate(cosim_test_rtl SOURCES tests/fp32_ops.sv TOP_MODULE fp32_ops PREFIX Vfp32_ops
   INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl VERILATOR_ARGS -O3 -Wall -Wno-UNUSEDSIGNAL)
-verilate(cosim_tests SOURCES rtl/fp32_div_iter.sv TOP_MODULE fp32_div_iter PREFIX Vfp32_div_iter
+verilate(cosim_test_rtl SOURCES rtl/fp32_div_iter.sv TOP_MODULE fp32_div_iter PREFIX Vfp32_div_iter
   INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl VERILATOR_ARGS -O3 -Wall -Wno-UNUSEDSIGNAL)
-verilate(cosim_tests SOURCES rtl/int_div_iter.sv TOP_MODULE int_div_iter PREFIX Vint_div_iter
+verilate(cosim_test_rtl SOURCES rtl/int_div_iter.sv TOP_MODULE int_div_iter PREFIX Vint_div_iter
   INCLUDE_DIRS ${CMAKE_SOURCE_DIR}/rtl VERILATOR_ARGS -O3 -Wall -Wno-UNUSEDSIGNAL)
 target_compile_definitions(cosim_tests PRIVATE
   COSIM_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
@@ -176,11 +193,31 @@ set_tests_properties(Slurm.ClusterStops PROPERTIES FIXTURES_CLEANUP slurm_cluste
 gtest_discover_tests(cosim_slurm_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS slurm FIXTURES_REQUIRED slurm_cluster RESOURCE_LOCK slurm_cluster)
 
+# scripts/build.sh's configure step (scripts/cmake-configure.sh) on a tiny project: a
+# copied checkout's build directory is configured for the copy, a CMake failure fails.
+add_test(NAME Scripts.Configure COMMAND bash ${CMAKE_SOURCE_DIR}/tests/scripts/configure_test.sh)
+
 # --- fuzz targets (COSIM_FUZZ): each a LLVMFuzzerTestOneInput over one input reader -----
+# They read, load and serve; none runs a kernel. So they link cosim_readers: cosim_sim's
+# objects with, in place of the bindings, a make_VARIANT per variant that throws. The
+# registry stays whole (loaders check kernel names against it), and building the fuzz
+# targets alone (scripts/fuzz.sh) verilates and compiles no kernel. A harness that did
+# reach a kernel would stop on the uncaught logic_error, a crash that names it.
 if(COSIM_FUZZ)
+  string(CONCAT no_kernels "// Generated by CMakeLists.txt (cosim_readers): the fuzz targets' stand-ins for the bindings.\n"
+                 "#include <stdexcept>\n#include \"models/stream_kernel.h\"\n\nnamespace cosim_kernels {\n")
+  foreach(lib ${COSIM_KERNEL_LIBRARIES})
+    string(REGEX REPLACE "^vk_" "" variant ${lib})
+    string(APPEND no_kernels "std::unique_ptr<models::StreamKernel> make_${variant}() {\n"
+           "  throw std::logic_error(\"${variant}: this build (cosim_readers) has no Verilated kernels\");\n}\n")
+  endforeach()
+  string(APPEND no_kernels "}  // namespace cosim_kernels\n")
+  file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/kernels/no_kernels.cpp CONTENT "${no_kernels}" @ONLY)
+  add_library(cosim_readers STATIC ${CMAKE_BINARY_DIR}/kernels/no_kernels.cpp)
+  target_link_libraries(cosim_readers PUBLIC cosim_sim_objects cosim_models)
   foreach(target scans cloud config sweep http)
     add_executable(fuzz_${target} tests/fuzz/fuzz_${target}.cpp tests/sc_main_stub.cpp)
-    target_link_libraries(fuzz_${target} PRIVATE cosim_apps cosim_sim)
+    target_link_libraries(fuzz_${target} PRIVATE cosim_apps cosim_readers)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
@@ -219,6 +256,13 @@ target_link_libraries(sw_reference_run PRIVATE cosim_sw)
 # sw/ as ARM code (label arm): scripts/build.sh cross-builds it into build/cross-TARGET
 # (measure/CMakeLists.txt); its unit tests run under qemu-user, and its reference run must
 # print what the host build prints.
+# The default suite runs the reference run and every unit test but three long SLAM runs
+# (the Intel log twice, the synthetic walk): under QEMU they took 97 % of the unit
+# tests' time (890 of 920 s on this loaded machine, armhf). What they would check on ARM,
+# SLAM's arithmetic as ARM code, the reference run checks exactly (a 30-scan SLAM's
+# poses, byte for byte against the host's), and the host suite runs them natively. They
+# stay in the lane on demand, labelled arm and slow:  ctest --test-dir build -L arm
+set(arm_long_tests "Slam.ImprovesANoisyPriorOnTheIntelLog:Slam.FollowsTheSyntheticWalk:Slam.KeepsTheIntelLogsPerfectPrior")
 foreach(target armhf aarch64)
   if(target STREQUAL armhf)
     set(qemu qemu-arm)
@@ -226,7 +270,9 @@ foreach(target armhf aarch64)
     set(qemu qemu-aarch64)
   endif()
   set(cross ${CMAKE_BINARY_DIR}/cross-${target})
-  add_test(NAME arm.${target}.sw_tests COMMAND ${qemu} ${cross}/sw_tests)
+  add_test(NAME arm.${target}.sw_tests COMMAND ${qemu} ${cross}/sw_tests --gtest_filter=-${arm_long_tests})
+  add_test(NAME arm.${target}.sw_tests_long COMMAND ${qemu} ${cross}/sw_tests --gtest_filter=${arm_long_tests})
+  set_tests_properties(arm.${target}.sw_tests_long PROPERTIES LABELS "arm;slow" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   add_test(NAME arm.${target}.reference_run_equals_host
            COMMAND bash -c "diff <('$<TARGET_FILE:sw_reference_run>') <(${qemu} '${cross}/sw_reference_run')")
   set_tests_properties(arm.${target}.sw_tests arm.${target}.reference_run_equals_host PROPERTIES
