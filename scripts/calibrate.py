@@ -6,12 +6,12 @@ Each platform parameter with `calibrated: FIGURE_ID` (configs/platforms/*.yaml) 
 so that its paper's experiment (p1: configs/experiments/cabanes2019.yaml, p2:
 nus2024.yaml) gives the published value (configs/published/PAPER.yaml). The figures are
 affine in their parameters (a time is a fixed part plus a part scaled by the parameter),
-so a secant step from the current value and one perturbed run lands on the fit; steps
-repeat until the fit, rounded to the four decimals the platforms give, is the value
-already there, or its figure is within 0.005 %. The parameters of one
-experiment are solved together, one secant each (their figures hardly depend on each
-other's parameters; the repetition takes up what they do). Values are written with four
-decimals, the precision the platforms give them.
+so a Newton step lands on the fit: one run at the current values, one with each
+parameter alone perturbed by 1 % (a figure may move with another experiment parameter's,
+as the ESP32's total does with the desktop's software), and the linear system solved.
+Steps repeat until the fit, rounded to the four decimals the platforms give, is the value
+already there, or every figure is within 0.005 %. Values are written with four decimals,
+the precision the platforms give them.
 
   scripts/calibrate.py            refit all, print old -> new, rewrite the platform files
   scripts/calibrate.py --check    only say which figures are off their fit (exit 1 if any)
@@ -94,22 +94,38 @@ def main():
         old = dict(values)
         for _ in range(6):
             figs = run(paper)
-            # A secant per parameter: perturb all by 1 %, run once, solve each line.
-            for path, idx, fid, _ in mine:
-                set_value(path, idx, values[fid] * 1.01)
-            perturbed = run(paper)
-            step = {}
-            for path, idx, fid, _ in mine:
-                slope = (perturbed[fid[3:]] - figs[fid[3:]]) / (values[fid] * 0.01)
-                if slope == 0:
-                    sys.exit(f"calibrate: {fid} does not move with its parameter ({path})")
-                step[fid] = float(f"{values[fid] + (target[fid] - figs[fid[3:]]) / slope:.4f}")
+            off_fit = {fid: abs(figs[fid[3:]] / target[fid] - 1) for fid in values}
+            if all(o < 5e-5 for o in off_fit.values()):
+                step = dict(values)
+            else:
+                # A Newton step on the affine figures: perturb each parameter alone by 1 %
+                # (one run each: a figure may move with another's parameter, as the ESP32's
+                # total with the desktop's software), and solve the linear system.
+                ids = list(values)
+                jac = []
+                for path, idx, fid, _ in mine:
+                    set_value(path, idx, values[fid] * 1.01)
+                    perturbed = run(paper)
+                    set_value(path, idx, values[fid])
+                    jac.append([(perturbed[g[3:]] - figs[g[3:]]) / (values[fid] * 0.01) for g in ids])
+                    if jac[-1][ids.index(fid)] == 0:
+                        sys.exit(f"calibrate: {fid} does not move with its parameter ({path})")
+                # jac[j][i]: d figure i / d parameter j; solve sum_j jac[j][i] d_j = target_i - fig_i.
+                n = len(ids)
+                a = [[jac[j][i] for j in range(n)] + [target[ids[i]] - figs[ids[i][3:]]] for i in range(n)]
+                for c in range(n):
+                    piv = max(range(c, n), key=lambda r: abs(a[r][c]))
+                    a[c], a[piv] = a[piv], a[c]
+                    for r in range(n):
+                        if r != c and a[c][c] != 0:
+                            f = a[r][c] / a[c][c]
+                            a[r] = [x - f * y for x, y in zip(a[r], a[c])]
+                step = {ids[i]: float(f"{values[ids[i]] + a[i][n] / a[i][i]:.4f}") for i in range(n)}
             print(f"calibrate: {paper}: " + ", ".join(f"{fid} {values[fid]:.4f} -> {step[fid]:.4f} "
                   f"({100 * (figs[fid[3:]] / target[fid] - 1):+.3f} %)" for fid in values), file=sys.stderr)
-            # Settled when the fit, at the platforms' precision, is the value already there.
-            # (or within 0.005 % of its figure: a parameter whose figure another parameter
-            # also moves gets a secant slope that includes the other's share, and creeps).
-            settled = all(step[fid] == values[fid] or abs(figs[fid[3:]] / target[fid] - 1) < 5e-5 for fid in values)
+            # Settled when the fit, at the platforms' precision, is the value already there,
+            # or every figure is within 0.005 % of its published value.
+            settled = all(step[fid] == values[fid] for fid in values) or all(o < 5e-5 for o in off_fit.values())
             if check or settled:
                 for path, idx, fid, _ in mine:
                     set_value(path, idx, values[fid])

@@ -10,17 +10,17 @@ origin:
   flags: "-O2 -std=c++17 -ffp-contract=off -static"
   emulator: "qemu-aarch64 version 7.2.22 (Debian 1:7.2+dfsg-7+deb12u18+b3)"
   tool: "measure/mix_plugin.c (QEMU TCG plugin), measure/mix_probe.cpp, measure/mix_fit.cpp"
-  sources_xxh3: 45d58b6209843dd0f784e3ac8dc0e562
+  sources_xxh3: bf175a64edc410d7404776df5e8f8906
 loops:
   box.box:
-    per_iteration: {int_alu: 0.59, branch: 0.188, fadd: 2, fmul: 2, fcvt: 1.011}
+    per_iteration: {int_alu: 0.549, branch: 0.188, fadd: 2, fmul: 2, fcvt: 1.011}
     fit: {workloads: 12, max_error_pct: 3.56}
   box.call:
     per_iteration: {fadd: 2, fmul: 2, fdiv: 2, fcvt: 15.958, simd: 2}
     calls: {".isra.0]": 3.781, "__free": 10.115, "__libc_malloc": 10.115, "__memmove_sve": 11.636, "__memset_generic": 1, "_int_free": 10.115, "_int_malloc": 2.387, "alloc_perturb": 1.986, "operator delete": 20.231, "operator new": 10.115, "std::vector::_M_realloc_insert": 10.115, "sw::native_box_slicing": 1, "systrim.constprop.0": 0.167, "unlink_chunk.constprop.0": 1.549}
     fit: {workloads: 12, max_error_pct: 3.56}
   box.hit:
-    per_iteration: {int_alu: 55.862, branch: 35.003, load: 27.068, store: 11.322, other: 4.694}
+    per_iteration: {int_alu: 55.833, branch: 35.003, load: 27.068, store: 11.322, other: 4.726}
     calls: {".isra.0]": 0.101}
     fit: {workloads: 12, max_error_pct: 3.56}
   box.point:
@@ -31,14 +31,14 @@ loops:
     calls: {"::ProbeRegisters::account": 1, "::ProbeRegisters::read32": 1}
     fit: {workloads: 5, max_error_pct: 2.45, uncharged_per_region: 52.011}
   edt.bounded.call:
-    per_iteration: {int_alu: 414.282, int_mul: 13.153, branch: 128.347, load: 106.644, store: 87.052, fcvt: 1, fmov: 1, simd: 2, other: 2}
+    per_iteration: {int_alu: 410.689, int_mul: 13.153, branch: 128.347, load: 106.644, store: 86.024, fcvt: 1, fmov: 1, simd: 2, other: 6.652}
     calls: {"__free": 1, "__libc_malloc": 1, "__memset_generic": 1, "_int_free": 1, "_int_malloc": 0.662, "alloc_perturb": 0.182, "operator delete": 2, "operator new": 1, "sw::::empty_like": 1, "sw::edt_bounded": 1, "unlink_chunk.constprop.0": 0.234}
     fit: {workloads: 18, max_error_pct: 0.4}
   edt.bounded.cell:
-    per_iteration: {int_alu: 4.941, branch: 3.342, load: 2.196, store: 0.135, fadd: 1}
+    per_iteration: {int_alu: 4.931, branch: 3.342, load: 2.196, store: 0.144, fadd: 1}
     fit: {workloads: 18, max_error_pct: 0.4}
   edt.bounded.free:
-    per_iteration: {int_alu: 16.111, branch: 0.506, load: 1.66, store: 1.87, fmov: 1}
+    per_iteration: {int_alu: 16.113, branch: 0.506, load: 1.66, store: 1.869, fmov: 1}
     fit: {workloads: 18, max_error_pct: 0.4}
   edt.bounded.hit:
     per_iteration: {branch: 1.001, fmul: 1, fcmp: 1, fcvt: 1}
@@ -53,39 +53,39 @@ loops:
     per_iteration: {int_alu: 6.207, int_mul: 1.003, branch: 2.031, load: 0.029, other: 1}
     fit: {workloads: 18, max_error_pct: 0.4}
   edt.exact.call:
-    per_iteration: {int_alu: 317.889, store: 95.3, simd: 5, other: 8.219}
+    per_iteration: {int_alu: 303.195, store: 92.756, simd: 5, other: 24.12}
     calls: {"__free": 4, "__libc_malloc": 4, "__memset_generic": 4, "_int_free": 4, "_int_malloc": 2.97, "alloc_perturb": 2.048, "operator delete": 8, "operator new": 4, "sw::::empty_like": 1, "sw::edt_exact": 1}
     fit: {workloads: 9, max_error_pct: 10.81}
   edt.exact.cell:
-    per_iteration: {int_alu: 31.234, int_mul: 8.64, int_div: 0.946, branch: 14.961, load: 14.759, store: 2.128, fadd: 1, fsqrt: 0.975, fcmp: 1.95, fcvt: 0.975, other: 0.002}
+    per_iteration: {int_alu: 31.209, int_mul: 8.64, int_div: 0.946, branch: 14.961, load: 14.759, store: 2.151, fadd: 1, fsqrt: 0.975, fcmp: 1.95, fcvt: 0.975, other: 0.002}
     fit: {workloads: 9, max_error_pct: 10.81}
   edt.exact.column:
-    per_iteration: {load: 3.15, other: 0.921}
+    per_iteration: {load: 3.15, other: 0.997}
     fit: {workloads: 9, max_error_pct: 10.81}
   edt.exact.none:
-    per_iteration: {load: 0.591, fmov: 1.008, other: 0.002}
+    per_iteration: {load: 0.591, fmov: 1.008, other: 0.001}
     fit: {workloads: 9, max_error_pct: 10.81}
   edt.exact.pop:
-    per_iteration: {int_alu: 3.678, int_mul: 3.265, branch: 0.781, load: 2.876, fsqrt: 0.083, fcmp: 0.166, fcvt: 0.083, fmov: 0.036}
+    per_iteration: {int_alu: 3.674, int_mul: 3.265, branch: 0.781, load: 2.876, fsqrt: 0.083, fcmp: 0.166, fcvt: 0.083, fmov: 0.036, other: 0.003}
     fit: {workloads: 9, max_error_pct: 10.81}
   edt.exact.push:
-    per_iteration: {int_alu: 3.256, int_div: 0.022, branch: 0.829, store: 2.516, other: 0.003}
+    per_iteration: {int_alu: 3.257, int_div: 0.022, branch: 0.829, store: 2.516}
     fit: {workloads: 9, max_error_pct: 10.81}
   edt.exact.reset:
-    per_iteration: {fmov: 4.483, other: 0.039}
+    per_iteration: {fmov: 4.483, other: 0.035}
     fit: {workloads: 9, max_error_pct: 10.81}
   edt.exact.row:
-    per_iteration: {store: 3.011, other: 0.898}
+    per_iteration: {store: 3.015, other: 0.932}
     fit: {workloads: 9, max_error_pct: 10.81}
   edt.naive.call:
-    per_iteration: {int_alu: 178.919, branch: 39.756, load: 77.287, store: 55.017, fmov: 16.667, simd: 2, other: 1.513}
+    per_iteration: {int_alu: 174.823, branch: 39.756, load: 77.287, store: 54.597, fmov: 16.667, simd: 2, other: 5.856}
     calls: {"__free": 1, "__libc_malloc": 1, "__memset_generic": 1, "_int_free": 1, "_int_malloc": 0.804, "alloc_perturb": 0.415, "operator delete": 2, "operator new": 1, "sw::::empty_like": 1, "sw::edt_naive": 1}
     fit: {workloads: 9, max_error_pct: 0.41}
   edt.naive.cell:
-    per_iteration: {int_alu: 6.087, branch: 3.525, load: 2.114, store: 0.102, fadd: 1, fsqrt: 0.022, fcmp: 0.045, fcvt: 0.022, other: 0.003}
+    per_iteration: {int_alu: 6.08, branch: 3.525, load: 2.114, store: 0.105, fadd: 1, fsqrt: 0.022, fcmp: 0.045, fcvt: 0.022, other: 0.007}
     fit: {workloads: 9, max_error_pct: 0.41}
   edt.naive.free:
-    per_iteration: {int_alu: 3.332, branch: 2.943, load: 0.948, store: 0.937, fsqrt: 0.824, fcmp: 1.647, fcvt: 0.824, other: 0.999}
+    per_iteration: {int_alu: 3.333, branch: 2.943, load: 0.948, store: 0.94, fsqrt: 0.824, fcmp: 1.647, fcvt: 0.824, other: 0.996}
     fit: {workloads: 9, max_error_pct: 0.41}
   edt.naive.hit:
     per_iteration: {int_alu: 0.999}
@@ -100,7 +100,7 @@ loops:
     per_iteration: {int_alu: 2, branch: 1, load: 1, store: 1}
     fit: {workloads: 5, max_error_pct: 0, uncharged_per_region: 23}
   edt_offload.unpack.cell:
-    per_iteration: {int_alu: 0.212, branch: 0.071, load: 0.127, store: 0.125}
+    per_iteration: {int_alu: 0.204, branch: 0.071, load: 0.127, store: 0.133}
     fit: {workloads: 5, max_error_pct: 46.13, uncharged_per_region: 669.862}
   esp32.copy_byte:
     per_iteration: {}
@@ -109,10 +109,10 @@ loops:
     per_iteration: {fadd: 1.012, fmul: 1.013, fcvt: 1.013}
     fit: {workloads: 7, max_error_pct: 68.43}
   esp32.scan_byte:
-    per_iteration: {int_alu: 8.037, branch: 3, load: 3.061, store: 2.076, fmov: 0.003, simd: 0.006, other: 0.001}
+    per_iteration: {int_alu: 8.04, branch: 3, load: 3.061, store: 2.076, fmov: 0.003, simd: 0.006}
     fit: {workloads: 7, max_error_pct: 68.43}
   esp32.value_done:
-    per_iteration: {int_alu: 19.221, int_mul: 0.028, int_div: 0.007, branch: 10.767, load: 4.652, store: 4.049, fmul: 1.886, fdiv: 1, fmov: 2.079, simd: 2.18, other: 0.17}
+    per_iteration: {int_alu: 18.917, int_mul: 0.028, int_div: 0.007, branch: 10.767, load: 4.652, store: 4.049, fmul: 1.886, fdiv: 1, fmov: 2.079, simd: 2.18, other: 0.454}
     calls: {"operator delete": 0.06}
     fit: {workloads: 7, max_error_pct: 68.43}
   fifo.word:
@@ -120,93 +120,93 @@ loops:
     calls: {"::ProbeRegisters::read32": 0.5, "::ProbeRegisters::write32": 0.5}
     fit: {workloads: 5, max_error_pct: 44.1, uncharged_per_region: 651.18}
   seg.filter.keep:
-    per_iteration: {int_alu: 2.839, branch: 3.001, load: 1.158, store: 3.728}
+    per_iteration: {int_alu: 2.85, branch: 3.001, load: 1.158, store: 3.728}
     fit: {workloads: 12, max_error_pct: 0.17}
   seg.filter.point:
     per_iteration: {}
     fit: {workloads: 12, max_error_pct: 0.17, folded: true}
   seg.grid.call:
-    per_iteration: {int_alu: 127.27, int_mul: 2.459, int_div: 3, branch: 60.057, load: 45.568, store: 62.079, simd: 1.689, other: 2.971}
+    per_iteration: {int_alu: 123.903, int_mul: 2.459, int_div: 3, branch: 60.057, load: 45.568, store: 62.049, simd: 1.689, other: 13.026}
     calls: {"__free": 2.122, "__libc_malloc": 2.122, "__memmove_sve": 1.662, "__memset_generic": 0.23, "_int_free": 2.122, "operator delete": 4.243, "operator new": 2.122, "std::vector::_M_realloc_insert": 1.892, "sw::native_segmentation": 0.23}
     fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.cell:
-    per_iteration: {int_alu: 5.97, int_mul: 1.001, int_div: 1, branch: 3.472, load: 3.355, store: 0.128, fcvt: 1, fmov: 0.889, simd: 1.002, other: 0.004}
+    per_iteration: {int_alu: 5.934, int_mul: 1.001, int_div: 1, branch: 3.472, load: 3.355, store: 0.13, fcvt: 1, fmov: 0.889, simd: 1.002, other: 0.027}
     fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.full:
-    per_iteration: {int_alu: 8.675, branch: 4.86, load: 5.321, store: 1.28, fadd: 1, fdiv: 1, fcmp: 1, fcvt: 1, fmov: 0.899, simd: 0.001, other: 0.007}
+    per_iteration: {int_alu: 8.349, branch: 4.86, load: 5.321, store: 1.277, fadd: 1, fdiv: 1, fcmp: 1, fcvt: 1, fmov: 0.899, simd: 0.001, other: 0.02}
     fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.hit:
-    per_iteration: {int_alu: 10.588, int_mul: 1.001, branch: 8.11, load: 10.711, fadd: 3, fmul: 2, fdiv: 2, fcmp: 3, fcvt: 4, simd: 0.001, other: 0.005}
+    per_iteration: {int_alu: 10.526, int_mul: 1.001, branch: 8.11, load: 10.711, fadd: 3, fmul: 2, fdiv: 2, fcmp: 3, fcvt: 4, simd: 0.001, other: 0.029}
     fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.point:
     per_iteration: {int_alu: 4.992, branch: 2.995, load: 0.997, fadd: 1, fmul: 1, fdiv: 1, fcmp: 1, fcvt: 1}
     fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.xhit:
-    per_iteration: {int_alu: 3.008, branch: 2.04, load: 2.983, fadd: 1, fmul: 1, fdiv: 1, fcmp: 1, fcvt: 2, fmov: 0.018}
+    per_iteration: {int_alu: 3.01, branch: 2.04, load: 2.983, fadd: 1, fmul: 1, fdiv: 1, fcmp: 1, fcvt: 2, fmov: 0.018}
     fit: {workloads: 12, max_error_pct: 0.17}
   slam.grid.call:
-    per_iteration: {int_alu: 592.086, int_mul: 1, branch: 552.705, load: 228.519, store: 190.424, fadd_d: 6, fmul_d: 1, fdiv_d: 2, fcvt: 2, fmov: 245.603, simd: 6, other: 6.368}
+    per_iteration: {int_alu: 584.605, int_mul: 1, branch: 552.705, load: 228.519, store: 188.294, fadd_d: 6, fmul_d: 1, fdiv_d: 2, fcvt: 2, fmov: 245.603, simd: 6, other: 15.736}
     calls: {"__free": 2, "__libc_malloc": 2, "__lround": 2, "__memset_generic": 2, "_int_free": 1.938, "_int_malloc": 2, "alloc_perturb": 0.555, "operator delete": 4, "operator new": 2, "std::_Function_handler::_M_invoke": 1, "sw::Slam::occupancy_grid": 1, "unlink_chunk.constprop.0": 1.772}
     fit: {workloads: 16, max_error_pct: 0.52}
   slam.grid.cell:
-    per_iteration: {int_alu: 5.029, int_mul: 1, branch: 1.011, store: 1, fmul: 1, fcvt: 1, fmov: 0.001}
+    per_iteration: {int_alu: 5.02, int_mul: 1, branch: 1.011, store: 1.01, fmul: 1, fcvt: 1, fmov: 0.001}
     fit: {workloads: 16, max_error_pct: 0.52}
   slam.grid.point:
     per_iteration: {int_alu: 5.007, int_mul: 1, branch: 10.105, load: 7.006, store: 1.005, fadd_d: 2, fdiv_d: 2, fcmp: 4, fcvt: 2, fmov: 0.099}
     calls: {"__lround": 2}
     fit: {workloads: 16, max_error_pct: 0.52}
   slam.key.add:
-    per_iteration: {int_alu: 11.792, branch: 1.917, load: 18.945, store: 11.991, fadd_d: 2.001, fmul_d: 3.003, fcmp: 0.001, fmov: 0.001, simd: 4.002}
+    per_iteration: {int_alu: 11.794, branch: 1.917, load: 18.945, store: 11.991, fadd_d: 2.001, fmul_d: 3.003, fcmp: 0.001, fmov: 0.001, simd: 4.002}
     calls: {"Eigen::internal::dense_assignment_loop::run": 1, "Eigen::internal::transform_right_product_impl::run": 1}
-    fit: {workloads: 8, max_error_pct: 23.63}
+    fit: {workloads: 8, max_error_pct: 23.62}
   slam.key.call:
-    per_iteration: {int_alu: 500.589, branch: 417.439, load: 437.325, store: 405.059, fadd_d: 5.849, fmul_d: 16.396, fcmp: 1.881, fmov: 9.849, simd: 5.698, other: 0.25}
+    per_iteration: {int_alu: 498.525, branch: 417.439, load: 437.325, store: 405.059, fadd_d: 5.849, fmul_d: 16.396, fcmp: 1.881, fmov: 9.849, simd: 5.698, other: 2.25}
     calls: {".isra.0]": 1, "__free": 0.25, "__libc_malloc": 0.25, "__sincos": 1, "_int_free": 0.25, "_int_malloc": 0.25, "operator delete": 0.5, "operator new": 0.25, "std::vector::_M_realloc_insert": 0.25, "sw::Slam::add_key_scan": 1, "sw::isometry": 1, "unlink_chunk.constprop.0": 0.375}
-    fit: {workloads: 8, max_error_pct: 23.63}
+    fit: {workloads: 8, max_error_pct: 23.62}
   slam.key.point:
-    per_iteration: {int_alu: 7.304, branch: 5.237, load: 5.223, store: 3.198, fcmp: 1}
-    fit: {workloads: 8, max_error_pct: 23.63}
+    per_iteration: {int_alu: 7.303, branch: 5.237, load: 5.223, store: 3.198, fcmp: 1}
+    fit: {workloads: 8, max_error_pct: 23.62}
   slam.local.call:
-    per_iteration: {int_alu: 1291.368, branch: 294.97, load: 389.192, store: 138.367, fadd_d: 5.795, fmul_d: 16.178, fmov: 9.708, simd: 8.589, other: 8.313}
+    per_iteration: {int_alu: 1258.115, branch: 294.97, load: 389.192, store: 138.367, fadd_d: 5.795, fmul_d: 16.178, fmov: 9.708, simd: 10.589, other: 39.566}
     calls: {".isra.0]": 1, "__free": 9.313, "__libc_malloc": 9.313, "__sincos": 1, "_int_free": 9.313, "_int_malloc": 2.313, "alloc_perturb": 0.324, "operator delete": 18.626, "operator new": 9.313, "std::vector::_M_realloc_insert": 9.313, "sw::Slam::extract_local_map": 1, "sw::isometry": 1, "systrim.constprop.0": 0.125, "unlink_chunk.constprop.0": 3.338}
     fit: {workloads: 8, max_error_pct: 2.48}
   slam.local.keep:
-    per_iteration: {int_alu: 2.047, branch: 2.574, load: 3.02, store: 2.915, fcmp: 0.655}
+    per_iteration: {int_alu: 2.046, branch: 2.574, load: 3.02, store: 2.915, fcmp: 0.655, other: 0.002}
     fit: {workloads: 8, max_error_pct: 2.48}
   slam.local.map:
-    per_iteration: {int_alu: 2.35, branch: 5.389, load: 3.049, store: 0.299, fmul_d: 0.001, fcmp: 3.138}
+    per_iteration: {int_alu: 2.349, branch: 5.389, load: 3.049, store: 0.299, fmul_d: 0.001, fcmp: 3.138, other: 0.002}
     fit: {workloads: 8, max_error_pct: 2.48}
   slam.local.scan:
-    per_iteration: {int_alu: 18.211, branch: 8.067, load: 23.594, store: 17.079, fadd_d: 2, fmul_d: 2.999, fcmp: 0.503, simd: 5.999, other: 0.002}
+    per_iteration: {int_alu: 18.205, branch: 8.067, load: 23.594, store: 17.079, fadd_d: 2, fmul_d: 2.999, fcmp: 0.503, simd: 5.999, other: 0.008}
     calls: {"Eigen::internal::dense_assignment_loop::run": 1, "Eigen::internal::transform_right_product_impl::run": 1}
     fit: {workloads: 8, max_error_pct: 2.48}
   slam.match.better:
-    per_iteration: {int_alu: 225.722, branch: 224.871, load: 200.762, fadd_d: 0.828, fmul_d: 3.336, fdiv_d: 0.026, fcmp: 0.828, fcvt: 0.012, fmov: 1.779, simd: 2.905, other: 0.172}
+    per_iteration: {int_alu: 224.889, branch: 224.871, load: 200.762, fadd_d: 0.828, fmul_d: 3.336, fdiv_d: 0.026, fcmp: 0.828, fcvt: 0.012, fmov: 1.779, simd: 2.905}
     calls: {"__memmove_sve": 0.411, "alloc_perturb": 0.055, "std::vector::operator=": 0.468}
     fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.call:
-    per_iteration: {int_alu: 1281.002, branch: 185.043, load: 1994.986, store: 1991.881, fadd_d: 9.31, fmul_d: 46.533, fdiv_d: 0.93, fcmp: 9.31, fcvt: 1.127, fmov: 17.724, simd: 631.687, other: 0.408}
+    per_iteration: {int_alu: 1256.22, branch: 185.043, load: 1994.986, store: 1991.881, fadd_d: 9.31, fmul_d: 46.533, fdiv_d: 0.93, fcmp: 9.31, fcvt: 1.127, fmov: 17.724, simd: 631.687, other: 9.697}
     calls: {".isra.0]": 87.765, "__free": 2, "__libc_malloc": 1.994, "_int_free": 2, "_int_malloc": 2.195, "operator delete": 4, "operator new": 1.994, "std::vector::reserve": 2, "sw::Slam::fast_match": 1, "unlink_chunk.constprop.0": 2.741}
     fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.copy:
-    per_iteration: {int_alu: 0.681, branch: 0.532, load: 0.583, store: 0.01, fadd_d: 0.001, fmul_d: 0.003, fcmp: 0.001, other: 0.001}
+    per_iteration: {int_alu: 0.68, branch: 0.532, load: 0.583, store: 0.01, fadd_d: 0.001, fmul_d: 0.003, fcmp: 0.001, other: 0.001}
     fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.inside:
     per_iteration: {int_alu: 2.762, int_mul: 1, branch: 1.763, load: 3.76, store: 0.994, other: 1}
     fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.iter:
-    per_iteration: {fadd_d: 54.893, fmul_d: 42.538, fcmp: 30.893, fmov: 32.963, simd: 7.607, other: 0.642}
+    per_iteration: {fadd_d: 54.893, fmul_d: 42.538, fcmp: 30.893, fmov: 32.963, simd: 7.607, other: 3.763}
     calls: {"__libc_malloc": 0.064, "__memcpy_sve": 0.063, "__sincos": 3, "operator new": 0.064}
     fit: {workloads: 24, max_error_pct: 0.19}
   slam.match.point:
-    per_iteration: {int_alu: 7.267, branch: 7.262, load: 9.283, store: 4.032, fadd_d: 1, fcvt: 3, fmov: 1, simd: 3.005}
+    per_iteration: {int_alu: 6.267, branch: 7.262, load: 9.283, store: 4.032, fadd_d: 1, fcvt: 3, fmov: 1, simd: 4.005}
     calls: {"__lround": 2}
     fit: {workloads: 24, max_error_pct: 0.19}
   slam.scan.beam:
     per_iteration: {int_alu: 3.983, branch: 1.966, load: 2.004, fcmp: 1, fcvt: 1}
     fit: {workloads: 8, max_error_pct: 0.09}
   slam.scan.call:
-    per_iteration: {int_alu: 256.013, branch: 143.007, load: 120.627, store: 66.026, fcmp: 1}
+    per_iteration: {int_alu: 252.013, branch: 143.007, load: 120.627, store: 66.026, fcmp: 1, other: 4}
     calls: {"__free": 1, "__libc_malloc": 1, "_int_free": 1, "_int_malloc": 1, "operator delete": 2, "operator new": 1, "std::vector::reserve": 1, "sw::Slam::read_scan": 1, "unlink_chunk.constprop.0": 2}
     fit: {workloads: 8, max_error_pct: 0.09}
   slam.scan.point:
@@ -214,25 +214,25 @@ loops:
     calls: {".isra.0]": 1}
     fit: {workloads: 8, max_error_pct: 0.09}
   xillybus.kept_point_q16:
-    per_iteration: {int_alu: 12.382, branch: 9.159, load: 7.48, store: 4.343, fcvt: 5.946}
+    per_iteration: {int_alu: 12.519, branch: 9.159, load: 7.48, store: 4.299, fcvt: 5.946}
     calls: {"sw::::qval": 3}
-    fit: {workloads: 7, max_error_pct: 0.23, uncharged_per_region: 6964.483}
+    fit: {workloads: 7, max_error_pct: 0.21, uncharged_per_region: 6954.117}
   xillybus.pack.chunk:
-    per_iteration: {int_alu: 24.569, int_mul: 0.998, branch: 11.998, load: 15.323, store: 0.983, fcvt: 0.002}
+    per_iteration: {int_alu: 24.468, int_mul: 0.998, branch: 11.998, load: 15.323, store: 0.997, fcvt: 0.002, other: 0.032}
     calls: {"::ProbeFiles::account": 2, "::ProbeFiles::write": 1}
-    fit: {workloads: 7, max_error_pct: 0.23}
+    fit: {workloads: 7, max_error_pct: 0.21}
   xillybus.pack.point:
-    per_iteration: {int_alu: 14.718, branch: 12.426, load: 10.865, store: 10.014, fmov: 3.5, other: 0.003}
+    per_iteration: {int_alu: 14.7, branch: 12.426, load: 10.865, store: 10.007, fmov: 3.5, other: 0.035}
     calls: {"sw::::fbits": 3.005, "sw::::fval": 1.064}
-    fit: {workloads: 7, max_error_pct: 0.23}
+    fit: {workloads: 7, max_error_pct: 0.21}
   xillybus.pack.point_q16:
-    per_iteration: {int_alu: 28.91, int_mul: 0.001, branch: 18.862, load: 8.89, store: 8.924, fmul_d: 3.004, fcmp: 9.011, fcvt: 9.02, fmov: 8.701}
+    per_iteration: {int_alu: 28.923, int_mul: 0.001, branch: 18.862, load: 8.89, store: 8.925, fmul_d: 3.004, fcmp: 9.011, fcvt: 9.02, fmov: 8.701}
     calls: {"sw::::qbits": 3.004}
-    fit: {workloads: 7, max_error_pct: 0.23}
+    fit: {workloads: 7, max_error_pct: 0.21}
   xillybus.unpack.chunk:
-    per_iteration: {int_alu: 68.512, branch: 33.184, load: 30.61, store: 12.605, fmov: 0.143, other: 2.029}
+    per_iteration: {int_alu: 60.593, branch: 33.184, load: 30.61, store: 12.543, fmov: 0.143, other: 10.066}
     calls: {"::ProbeFiles::account": 2, "::ProbeFiles::read": 1, "__memcpy_sve": 1.012, "__memmove_sve": 1, "sw::::append_words": 1, "sw::::fval": 0.598}
-    fit: {workloads: 7, max_error_pct: 0.23}
+    fit: {workloads: 7, max_error_pct: 0.21}
   xillybus.unpack.word:
-    per_iteration: {int_mul: 0.334, branch: 0.228, load: 1.239, store: 0.539, fmov: 1.084}
-    fit: {workloads: 7, max_error_pct: 0.23}
+    per_iteration: {int_mul: 0.334, branch: 0.228, load: 1.239, store: 0.557, fmov: 1.084}
+    fit: {workloads: 7, max_error_pct: 0.21}

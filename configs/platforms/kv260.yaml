@@ -39,13 +39,16 @@ ps:
       simd: {value: 4, source: "llvm/llvm-project @ 0084cb34, llvm/lib/Target/AArch64/AArch64SchedA53.td: A53WriteVecD_4 (ASIMD arithmetic)"}
       other: {value: 1, source: "assumed: NOP/hint, one issue slot"}
     cpi_scale:
-      value: 2.6567
+      value: 2.6530
       calibrated: p2.kria.sw.total_s
       note: >-
         cycles spent per summed operation latency on the in-order A53; fitted so the
         SLAM's 1000 scans take the document's 1303.32 s on the KV260 under the default
         reading of Figure 9 (slam.fine_grid: every_scan); every other KV260
-        time is a prediction. Like the desktop's it is above 1 (see desktop.yaml)
+        time is a prediction. More than twice the desktop's (1.24, since the x86 table
+        counts its loads and stores): the summed latencies leave out much of what the
+        A53 loses (cache misses and branch mispredictions are candidates; not yet
+        simulated), or the document's A53 build is slower than the -O2 one measured
   ddr:
     type: DDR4-2400 x64
     bandwidth_mb_s: {value: 19200, source: "assumed: the K26 SOM data sheet DS987 peak, 64-bit DDR4-2400; no published CPU-side measurement of the K26 found (only PL-side ones)"}

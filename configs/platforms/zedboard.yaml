@@ -56,7 +56,7 @@ xillybus:
     value: 400
     source: "32-bit user FIFO interface at bus_clk 100 MHz, one word a clock (xillydemo.v)"
   call_latency_us:
-    value: 0.1701
+    value: 0.1729
     calibrated: p1.hw.og_ms
     note: >-
       one write()/read() on a Xillybus device file: system call entry and exit plus the
