@@ -13,10 +13,14 @@ before=$(git -C "$src" status --porcelain)
 rm -rf "$ext"
 mkdir -p "$ext"
 cp -r "$src/tests/out_of_tree/." "$ext/"
-# Touched only when the copied sources changed, so that a rerun rebuilds nothing else.
-cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DCOSIM_KERNEL_DIRS="$ext/kernels" -DCOSIM_APPLICATION_DIRS="$src/apps;$ext/apps" >/dev/null
-cmake --build "$build" --target cosim -j"$(nproc)" >/dev/null
+mkdir -p "$build"
+log=$build/out-of-tree.log
+if ! { cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+         -DCOSIM_KERNEL_DIRS="$ext/kernels" -DCOSIM_APPLICATION_DIRS="$src/apps;$ext/apps" &&
+       cmake --build "$build" --target cosim -j"$(nproc)"; } >"$log" 2>&1; then
+  tail -30 "$log" >&2
+  exit 1
+fi
 "$build/cosim" kernels | grep -q '^median3 '
 for integration in axis_fifo axi_dma; do
   cat > "$ext/$integration.yaml" <<YAML
