@@ -13,6 +13,7 @@
 #include "sim/lidar_server.h"
 #include "sim/desktop_builds.h"
 #include "sim/images.h"
+#include "sim/kernels.h"
 #include "sim/plots.h"
 #include "sim/progress.h"
 #include "sim/trajectories.h"
@@ -113,6 +114,24 @@ SlamExperiment load_slam_experiment(const std::string& file, const TreeSource* s
              "the SLAM's maps (up to 640 kB) exceed any store-and-forward receive FIFO: use cut_through");
   }
   root.finish();
+  // The EDT kernel's streams against the DMA's: the block design has no width converter,
+  // and the model none either. Refused at the platform's key, before the run (a 64-bit
+  // DMA once reached the DMA model's constructor: exit 1, no file, no key).
+  if (e.integration == "axi_dma") {
+    const KernelDescriptor d = kernel_descriptor(hls::edt_build(e.directives));
+    const int kernel_bits = d.ports_of(d.variant(hls::edt_build(e.directives))).front().width_bits;
+    if (e.kria.axi_dma.stream_width_bits != kernel_bits) {
+      std::string where = e.kria.file;
+      for (const Param& q : e.kria.params)
+        if (q.key == "axi_dma.stream_width_bits") where = q.where;
+      const std::string why = fmt::format(
+          "the EDT kernel streams {} bits, the platform's AXI DMA {} (a width converter is not modelled: a {}-bit DMA "
+          "carries the kernel's words)",
+          kernel_bits, e.kria.axi_dma.stream_width_bits, kernel_bits);
+      throw Infeasible(fmt::format("{}: axi_dma.stream_width_bits: {}", where, why), e.kria.file,
+                       "axi_dma.stream_width_bits", why);
+    }
+  }
   return e;
 }
 

@@ -164,8 +164,21 @@ RunResult run_offload_experiment(const OffloadExperiment& e, const std::string& 
     }
     sc_core::sc_stop();
   });
-  simulate(100, s.error);
-  if (s.total == 0) throw SimulationFault("simulation fault: the offload did not finish (deadlock)");
+  // A fault with the kernel's answer longer or shorter than the expected one is told as
+  // that (a short golden once read "S2MM: DMA channel not started").
+  const std::string expected_from = e.reference_file.empty() ? golden_label(e.kernel) : e.reference_file;
+  auto length_note = [&] {
+    return from_kernel.pushed() == out_words
+               ? std::string()
+               : fmt::format(" ({} answered {} beats where {} expects {})", e.kernel, from_kernel.pushed(),
+                             expected_from, out_words);
+  };
+  try {
+    simulate(100, s.error);
+  } catch (const SimulationFault& f) {
+    throw SimulationFault(f.what() + length_note());
+  }
+  if (s.total == 0) throw SimulationFault("simulation fault: the offload did not finish (deadlock)" + length_note());
   if (s.output != input.expected)
     throw SimulationFault(fmt::format("simulation fault: the kernel's {} output bytes differ from the {} expected ({})",
                                       s.output.size(), input.expected.size(),

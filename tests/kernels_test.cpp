@@ -429,3 +429,26 @@ TEST(Offload, HlsVerilogWithApCtrlNoneBindsAsItIs) {
     EXPECT_GE(s["kernels"]["hls_scan_none"]["cycles"].get<uint64_t>(), 2u * 500u);
   });
 }
+
+// A reference shorter than what the kernel answers: the fault says so, naming both
+// lengths (it once read "S2MM: DMA channel not started", or only "deadlock").
+TEST(Offload, AnExpectedAnswerOfAnotherLengthIsToldAsThat) {
+  TempDir t;
+  std::vector<uint32_t> half(150, 0);
+  std::ofstream(t.path / "half.bin", std::ios::binary).write(reinterpret_cast<const char*>(half.data()), 600);
+  for (const char* integration : {"axi_dma", "axis_fifo"})
+    IN_OWN_PROCESS({
+      sim::OffloadExperiment e = offload("fir", integration, 300);
+      e.reference_file = (t.path / "half.bin").string();
+      try {
+        sim::run_offload_experiment(e);
+        ADD_FAILURE() << integration << ": no fault";
+      } catch (const sim::SimulationFault& f) {
+        // The DMA stops on its shorter buffer; the FIFO hands over the whole packet.
+        const std::string want = std::string(integration) == "axi_dma"
+                                     ? "(fir answered 300 beats where " + e.reference_file + " expects 150)"
+                                     : "the kernel's 1200 output bytes differ from the 600 expected (" + e.reference_file + ")";
+        EXPECT_NE(std::string(f.what()).find(want), std::string::npos) << integration << ": " << f.what();
+      }
+    });
+}

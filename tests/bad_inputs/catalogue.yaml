@@ -97,6 +97,12 @@
   args: [run, experiments/cabanes2019.yaml, --out, out]
   exit: 2
   message: 'platforms/zedboard\.yaml:111:\d+: axi_dma\.stream_width_bits\.value: 32\.5 is not a whole number'
+- name: slam_dma_wider_than_the_kernel
+  files:
+    platforms/kv260.yaml: {copy: configs/platforms/kv260.yaml, replace: [['stream_width_bits: {value: 32, source: "PG021', 'stream_width_bits: {value: 64, source: "PG021']]}
+  args: [run, experiments/nus2024.yaml, --out, out]
+  exit: 2
+  message: 'platforms/kv260\.yaml:58:\d+: axi_dma\.stream_width_bits: the EDT kernel streams 32 bits, the platform.s AXI DMA 64 \(a width converter is not modelled'
 - name: platform_param_bare
   files:
     platforms/zedboard.yaml: {copy: configs/platforms/zedboard.yaml, replace: [['stream_width_bits: {value: 32, source: "PG021: Stream Data Width (8 to 1024 bits); the block design''s kernels take 32-bit words"}', 'stream_width_bits: 32']]}
