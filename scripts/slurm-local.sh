@@ -96,6 +96,9 @@ start() {
     return
   fi
   stop_daemons
+  # A cluster that is not running starts afresh: state another checkout's cluster saved
+  # here (jobs, nodes, ports) once kept this one from coming up ("Unauthorized credential").
+  rm -rf "$dir/state" "$dir/spool" "$dir/log"
   configure
   # The daemons must not inherit the lock (munged keeps its descriptors open).
   munged --force --socket="$dir/munge/munge.socket" --key-file="$dir/munge/munge.key" \

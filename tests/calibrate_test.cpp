@@ -42,7 +42,8 @@ std::string calibrate_leftovers() {
 }
 
 // `cosim run CONFIG --out OUT`: each calibrated figure, as published times the parameter
-// over the tracked file's value, from the platforms CONFIG names; and the tree's hash
+// over the tracked file's value, and 0.1 % off (so that the check perturbs every
+// parameter, writing its copies), from the platforms CONFIG names; and the tree's hash
 // appended to LOG.
 const char* kFakeCosim = R"PY(#!/usr/bin/env python3
 import json, os, re, subprocess, sys
@@ -66,7 +67,7 @@ for rel in re.findall(r":\s*(\S+\.yaml)", open(cfg).read()):
     mine = values(os.path.join(os.path.dirname(cfg), rel))
     shipped = values(os.path.join("configs/platforms", os.path.basename(rel)))
     for fid, v in mine.items():
-        figures[fid[3:]] = target[fid] * v / shipped[fid]
+        figures[fid[3:]] = 1.001 * target[fid] * v / shipped[fid]
 os.makedirs(out)
 json.dump({"figures": figures}, open(os.path.join(out, "summary.json"), "w"))
 )PY";
@@ -86,13 +87,16 @@ TEST(Calibrate, ACheckLeavesTheTreeAsItWasWhileItRuns) {
   ASSERT_FALSE(before.empty());
   const std::string cmd = "CALIBRATE_COSIM=" + fake.string() + " FAKE_COSIM_LOG=" + log.string() +
                           " python3 scripts/calibrate.py --check 2>" + (dir / "stderr.txt").string();
-  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << slurp(dir / "stderr.txt");
+  // The figures are off their fit: the check says so (exit 1) after its Newton step.
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 1) << slurp(dir / "stderr.txt");
+  EXPECT_NE(slurp(dir / "stderr.txt").find("(+0.100 %), p1.hw.og_ms"), std::string::npos) << slurp(dir / "stderr.txt");
   EXPECT_EQ(tree_hash(), before);
-  // Every run saw the tracked files as they were: two runs a paper, a plain and a perturbed.
+  // Every run saw the tracked files as they were: a plain run a paper, and one a
+  // parameter with that parameter perturbed in the copy.
   const std::string during = slurp(log);
   size_t runs = 0;
   for (size_t at = 0; (at = during.find('\n', at)) != std::string::npos; ++at) ++runs;
-  EXPECT_GE(runs, 4u);
+  EXPECT_GE(runs, 7u);  // p1: 1 + 2 parameters, p2: 1 + 3
   std::string expected;
   for (size_t i = 0; i < runs; ++i) expected += before;
   EXPECT_EQ(during, expected);
