@@ -53,10 +53,11 @@ add_library(cosim_hls STATIC hls/kernels.cpp hls/edt.cpp)
 # simulator uses) writes each variant's Verilator build, its binding and the registry
 # into build/kernels/. A new or changed descriptor reconfigures by itself.
 set(COSIM_KERNEL_DIRS "${CMAKE_SOURCE_DIR}/kernels" CACHE STRING
-    "Directories whose */kernel.yaml files declare kernels (;-separated)")
+    "Directories whose */kernel.yaml files declare kernels, or kernel folders (;-separated)")
 set(kernel_descriptors)
+# An entry that is itself a kernel's folder (it holds kernel.yaml) adds that kernel alone.
 foreach(dir ${COSIM_KERNEL_DIRS})
-  file(GLOB found CONFIGURE_DEPENDS ${dir}/*/kernel.yaml)
+  file(GLOB found CONFIGURE_DEPENDS ${dir}/kernel.yaml ${dir}/*/kernel.yaml)
   list(SORT found)
   list(APPEND kernel_descriptors ${found})
 endforeach()

@@ -3,8 +3,9 @@
 # tests/out_of_tree/ is copied to /tmp, built in with -DCOSIM_KERNEL_DIRS and
 # -DCOSIM_APPLICATION_DIRS (no file of the repository edited), and its experiment runs
 # through the AXI4-Stream FIFO and the AXI DMA, the answer checked against the golden
-# model. The build names the user's kernel only, so it verilates nothing else; it still
-# compiles the framework (minutes): label slow.
+# model. The build names the user's kernel and edt_doc alone (sim/edt_variants.cpp, the
+# NUS analysis, still links edt_doc's golden model: issue 21), so it verilates little; it
+# still compiles the framework (minutes): label slow.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 ext=/tmp/cosim-out-of-tree-$(id -u)
@@ -16,7 +17,7 @@ cp -r "$src/tests/out_of_tree/." "$ext/"
 mkdir -p "$build"
 log=$build/out-of-tree.log
 if ! { cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-         -DCOSIM_KERNEL_DIRS="$ext/kernels" -DCOSIM_APPLICATION_DIRS="$src/apps;$ext/apps" &&
+         -DCOSIM_KERNEL_DIRS="$src/kernels/edt_doc;$ext/kernels" -DCOSIM_APPLICATION_DIRS="$src/apps;$ext/apps" &&
        cmake --build "$build" --target cosim -j"$(nproc)"; } >"$log" 2>&1; then
   tail -30 "$log" >&2
   exit 1
