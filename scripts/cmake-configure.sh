@@ -17,7 +17,9 @@
 
 # The source tree BUILD_DIR's cache was configured for, or nothing.
 configured_source() {
-  sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$1/CMakeCache.txt" 2>/dev/null
+  # No cache yet is no tree (sed's status 2 on a missing file would end a set -e caller).
+  [ -f "$1/CMakeCache.txt" ] || return 0
+  sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$1/CMakeCache.txt"
 }
 
 # Whether BUILD_DIR's build.ninja is missing or older than one of its inputs.

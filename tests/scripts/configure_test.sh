@@ -18,7 +18,10 @@ add_custom_command(OUTPUT out.txt COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURC
 add_custom_target(t ALL DEPENDS out.txt)
 CM
 echo a > "$tmp/a/in.txt"
-configure "$tmp/a" "$tmp/a/build" || fail "configuring a fresh directory"
+# A fresh directory as build-asan.sh configures it: a caller under set -e, not in a
+# condition (which would turn set -e off and hide a failing command inside).
+bash -e -c "source '$here/scripts/cmake-configure.sh'; configure '$tmp/a' '$tmp/a/build'" ||
+  fail "configuring a fresh directory under set -e"
 ninja -C "$tmp/a/build" >/dev/null
 [ "$(cat "$tmp/a/build/out.txt")" = a ] || fail "the first build"
 
