@@ -11,56 +11,63 @@ namespace sim {
 using nlohmann::json;
 
 
+Child fork_child(const std::function<std::string()>& body) {
+  int p[2];
+  if (::pipe(p) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    WorkerSignals::in_worker();
+    ::close(p[0]);
+    const std::string out = body();
+    size_t done = 0;
+    while (done < out.size()) {
+      const ssize_t n = ::write(p[1], out.data() + done, out.size() - done);
+      if (n <= 0) ::_exit(1);
+      done += size_t(n);
+    }
+    ::_exit(0);
+  }
+  ::close(p[1]);
+  WorkerSignals::add(pid);
+  return {pid, p[0]};
+}
+
+std::string reap_child(const Child& c, int& status) {
+  std::string text;
+  char buf[65536];
+  ssize_t n;
+  while ((n = ::read(c.fd, buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR))
+    if (n > 0) text.append(buf, size_t(n));
+  ::close(c.fd);
+  status = 0;
+  while (::waitpid(c.pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  WorkerSignals::remove(c.pid);
+  return text;
+}
+
 std::vector<json> in_children(const std::vector<std::function<json()>>& jobs) {
-  struct Child {
-    pid_t pid;
-    int fd;
-  };
   std::vector<Child> children;
   const WorkerSignals guard;  // SIGTERM/SIGINT: the children are killed and reaped, then Interrupted
   for (const auto& job : jobs) {
     if (WorkerSignals::received()) break;
-    int p[2];
-    if (::pipe(p) != 0) throw std::runtime_error("pipe failed");
-    const pid_t pid = ::fork();
-    if (pid < 0) throw std::runtime_error("fork failed");
-    if (pid == 0) {
-      WorkerSignals::in_worker();
-      ::close(p[0]);
-      std::string out;
+    children.push_back(fork_child([&job] {
       try {
-        out = job().dump();
+        return job().dump();
       } catch (const sw::InputError& x) {
-        out = json{{"input_error", x.what()}}.dump();
+        return json{{"input_error", x.what()}}.dump();
       } catch (const SimulationFault& x) {
-        out = json{{"fault", x.what()}}.dump();
+        return json{{"fault", x.what()}}.dump();
       } catch (const std::exception& x) {
-        out = json{{"error", x.what()}}.dump();
+        return json{{"error", x.what()}}.dump();
       }
-      size_t done = 0;
-      while (done < out.size()) {
-        const ssize_t n = ::write(p[1], out.data() + done, out.size() - done);
-        if (n <= 0) ::_exit(1);
-        done += size_t(n);
-      }
-      ::_exit(0);
-    }
-    ::close(p[1]);
-    WorkerSignals::add(pid);
-    children.push_back({pid, p[0]});
+    }));
   }
   std::vector<json> answers;
   for (const Child& c : children) {
-    std::string text;
-    char buf[65536];
-    ssize_t n;
-    while ((n = ::read(c.fd, buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR))
-      if (n > 0) text.append(buf, size_t(n));
-    ::close(c.fd);
-    int status = 0;
-    while (::waitpid(c.pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    WorkerSignals::remove(c.pid);
+    int status;
+    const std::string text = reap_child(c, status);
     answers.push_back(text.empty() ? json{{"error", "a simulation process died"}} : json::parse(text));
   }
   WorkerSignals::check();

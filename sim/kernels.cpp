@@ -29,41 +29,19 @@ std::string golden_label(const std::string& variant) {
 
 models::Bytes golden_output(const std::string& who, models::GoldenModel golden, const models::Bytes& input,
                             const models::KernelCall& call) {
-  int p[2];
-  if (::pipe(p) != 0) throw std::runtime_error("pipe failed");
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    WorkerSignals::in_worker();
-    ::close(p[0]);
-    // 'O' and the bytes, or 'E' and what it threw.
-    std::string out;
+  // 'O' and the bytes, or 'E' and what it threw.
+  const Child child = fork_child([&] {
     try {
       const models::Bytes b = golden(input, call);
-      out = "O" + std::string(b.begin(), b.end());
+      return "O" + std::string(b.begin(), b.end());
     } catch (const std::exception& x) {
-      out = std::string("E") + x.what();
+      return std::string("E") + x.what();
     } catch (...) {
-      out = "Ea non-standard exception";
+      return std::string("Ea non-standard exception");
     }
-    for (size_t done = 0; done < out.size();) {
-      const ssize_t n = ::write(p[1], out.data() + done, out.size() - done);
-      if (n <= 0) ::_exit(1);
-      done += size_t(n);
-    }
-    ::_exit(0);
-  }
-  ::close(p[1]);
-  WorkerSignals::add(pid);
-  std::string text;
-  char buf[65536];
-  for (ssize_t n; (n = ::read(p[0], buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR);)
-    if (n > 0) text.append(buf, size_t(n));
-  ::close(p[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  WorkerSignals::remove(pid);
+  });
+  int status;
+  const std::string text = reap_child(child, status);
   WorkerSignals::check();
   const std::string fault = "simulation fault: " + who;
   if (WIFSIGNALED(status))

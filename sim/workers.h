@@ -5,6 +5,7 @@
 #pragma once
 #include <sys/types.h>
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -33,5 +34,17 @@ class WorkerSignals {
   // Throws Interrupted if a signal was received.
   static void check();
 };
+
+// A process forked to compute something apart (a SystemC design, a golden model that may
+// crash): `body` runs in the child, whose answer comes back on a pipe.
+struct Child {
+  pid_t pid;
+  int fd;
+};
+// Forks a worker (WorkerSignals kill it on SIGTERM, SIGINT, SIGHUP) that writes body()'s
+// bytes and exits 0.
+Child fork_child(const std::function<std::string()>& body);
+// Reads the child's answer to its end and reaps it; `status` as waitpid gives it.
+std::string reap_child(const Child& c, int& status);
 
 }  // namespace sim
