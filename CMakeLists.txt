@@ -130,8 +130,10 @@ target_link_libraries(cosim_sim PUBLIC cosim_sim_objects cosim_models ${COSIM_KE
 # (an application's folder may also hold kernels, found through COSIM_KERNEL_DIRS).
 set(COSIM_APPLICATION_DIRS "${CMAKE_SOURCE_DIR}/apps" CACHE STRING
     "Directories whose */*.cpp files are applications (;-separated)")
+# The shipped reproductions (examples/*/: their applications and report sections) are
+# always built: the framework names neither document, these folders do.
 set(APP_SOURCES)
-foreach(dir ${COSIM_APPLICATION_DIRS})
+foreach(dir ${COSIM_APPLICATION_DIRS} ${CMAKE_SOURCE_DIR}/examples)
   file(GLOB found CONFIGURE_DEPENDS ${dir}/*/*.cpp)
   list(SORT found)
   list(APPEND APP_SOURCES ${found})
@@ -165,7 +167,7 @@ target_compile_definitions(cosim_tests PRIVATE
 include(GoogleTest)
 gtest_discover_tests(cosim_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
-# The NUS reproduction's full-size RTL check on its own 1000 scans (sim/rtl_full_size.h):
+# The NUS reproduction's full-size RTL check on its own 1000 scans (examples/nus2024/rtl_full_size.h):
 # minutes of host time, so label slow, out of the default suite.
 add_executable(cosim_slow_tests tests/slow/rtl_full_size_test.cpp)
 target_link_libraries(cosim_slow_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)

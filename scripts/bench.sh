@@ -8,11 +8,11 @@ export SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1
 ./build/bench_kernel_stepping
 out=$(mktemp -d)
 start=$(date +%s.%N)
-./build/cosim reproduce --paper cabanes2019 --out "$out/r"
+./build/cosim reproduce cabanes2019 --out "$out/r"
 end=$(date +%s.%N)
-printf 'cosim reproduce --paper cabanes2019: %.2f s wall (issue 2 asks for < 10 s)\n' "$(echo "$end - $start" | bc)"
+printf 'cosim reproduce cabanes2019: %.2f s wall (issue 2 asks for < 10 s)\n' "$(echo "$end - $start" | bc)"
 start=$(date +%s.%N)
-./build/cosim run configs/experiments/nus2024.yaml --out "$out/slam"
+./build/cosim run examples/nus2024/nus2024.yaml --out "$out/slam"
 end=$(date +%s.%N)
 printf 'cosim run nus2024 (1000 scans, KV260 + EDT IP co-simulated, with the software profiles): %.2f s wall (issue 3 asks for < 60 s)\n' "$(echo "$end - $start" | bc)"
 # The TLM-2.0 binding against the direct one (README, "Binding foreign SystemC IP"): the

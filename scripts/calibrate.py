@@ -3,7 +3,7 @@
 (a kernel's schedule, a mix table, a reading) moved the figures they were fitted to.
 
 Each platform parameter with `calibrated: FIGURE_ID` (configs/platforms/*.yaml) is solved
-so that its paper's experiment (p1: configs/experiments/cabanes2019.yaml, p2:
+so that its paper's experiment (p1: examples/cabanes2019/cabanes2019.yaml, p2:
 nus2024.yaml) gives the published value (configs/published/PAPER.yaml). The figures are
 affine in their parameters (a time is a fixed part plus a part scaled by the parameter),
 so a Newton step lands on the fit: one run at the current values, one with each
@@ -17,7 +17,7 @@ the precision the platforms give them.
   scripts/calibrate.py --check    only say which figures are off their fit (exit 1 if any)
 Needs ./build/cosim (scripts/build.sh; $CALIBRATE_COSIM names another, for the tests).
 
-The runs read a copy of configs/ in a temporary folder, where the perturbed values go: a
+The runs read a copy of configs/ and examples/ in a temporary folder, where the perturbed values go: a
 cosim run beside it reads the tracked files, never a value 1 % off, and a killed refit
 leaves the tree as it was. Only a refit that settled writes the tracked platform files."""
 import json, os, re, shutil, signal, subprocess, sys, tempfile
@@ -31,7 +31,7 @@ work = None
 
 def copy_of(path):
     return os.path.join(work, path)
-experiments = {"p1": "configs/experiments/cabanes2019.yaml", "p2": "configs/experiments/nus2024.yaml"}
+experiments = {"p1": "examples/cabanes2019/cabanes2019.yaml", "p2": "examples/nus2024/nus2024.yaml"}
 published_files = {"p1": "configs/published/cabanes2019.yaml", "p2": "configs/published/nus2024.yaml"}
 
 
@@ -165,6 +165,7 @@ def main():
     with tempfile.TemporaryDirectory(prefix="calibrate-") as d:
         work = d
         shutil.copytree("configs", copy_of("configs"))
+        shutil.copytree("examples", copy_of("examples"), ignore=shutil.ignore_patterns("*.cpp", "*.h"))
         status = refit()
     sys.exit(status)
 

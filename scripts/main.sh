@@ -5,5 +5,5 @@ cd "$(dirname "$0")/.."
 source scripts/steps.sh  # step NAME CMD: CMD, timed for scripts/timings.sh
 step setup scripts/setup.sh
 step build scripts/build.sh
-step "reproduce cabanes2019" ./build/cosim reproduce --paper cabanes2019 --out results/cabanes2019
-step "reproduce nus2024" ./build/cosim reproduce --paper nus2024 --out results/nus2024
+step "reproduce cabanes2019" ./build/cosim reproduce cabanes2019 --out results/cabanes2019
+step "reproduce nus2024" ./build/cosim reproduce nus2024 --out results/nus2024

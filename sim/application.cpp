@@ -1,6 +1,11 @@
 #include "sim/application.h"
 
+#include <filesystem>
+
 #include <fmt/format.h>
+
+#include "sim/files.h"
+#include "sim/workers.h"
 
 namespace sim {
 
@@ -47,6 +52,23 @@ nlohmann::json Application::check_metrics(const RunOptions& o) const {
     for (auto it = s["kernels"].begin(); it != s["kernels"].end(); ++it)
       if (it.value().contains("cycles")) cycles[it.key()] = it.value()["cycles"];
   return {{"cycles", cycles}, {"figures", s["figures"]}};
+}
+
+void Application::write_result(const std::string& dir, const RunResult& r) const {
+  write_file_atomic(std::filesystem::path(dir) / "summary.json", r.summary.dump(2) + "\n");
+  if (!r.host.empty()) write_file_atomic(std::filesystem::path(dir) / "host.json", r.host.dump(2) + "\n");
+}
+
+void Application::write_run(const std::string& dir, const RunOptions& o) const {
+  StagedDir d(dir);
+  RunOptions ro = o;
+  ro.image_dir = d.path().string();
+  const nlohmann::json a = in_children({[&] {
+    const RunResult r = run(ro);
+    return nlohmann::json{{"summary", r.summary}, {"host", r.host}};
+  }})[0];
+  write_result(d.path().string(), {a["summary"], a["host"]});
+  d.commit();
 }
 
 }  // namespace sim

@@ -31,6 +31,8 @@ class Application {
   virtual const std::string& kind() const = 0;
   // The platform whose PL the kernels fill (its device and power, for a sweep's fit).
   virtual const Platform& platform() const = 0;
+  // Every platform it runs on (a split system has more than one), as its reports list them.
+  virtual std::vector<const Platform*> platforms() const { return {&platform()}; }
   // What it places in the PL, as yosys builds them (a sweep's resources).
   virtual std::vector<KernelBuild> kernels() const = 0;
   // Input files beside the configs (a point cloud, a laser log): a sweep's cache hashes them.
@@ -39,9 +41,12 @@ class Application {
   virtual void check_limits(const RunLimits&) const {}
   // Runs the co-simulation (SystemC elaborates one design a process: the caller forks).
   virtual RunResult run(const RunOptions& o) const = 0;
-  // cosim run: runs and writes DIR (summary.json, host.json, report.md and what else the
-  // application draws), staged so that nothing half-written stays behind.
-  virtual void write_run(const std::string& dir, const RunOptions& o) const = 0;
+  // cosim run: runs (in a child process) and writes DIR (write_result's files and what
+  // the run draws into RunOptions::image_dir), staged so that nothing half-written stays.
+  virtual void write_run(const std::string& dir, const RunOptions& o) const;
+  // A finished run's files into dir (which exists): summary.json, host.json, and the
+  // application's report.md. What cosim reproduce writes for each of its runs.
+  virtual void write_result(const std::string& dir, const RunResult& r) const;
   // What cosim check holds a run to: {"cycles": {name: exact}, "figures": {name: value}}.
   virtual nlohmann::json check_metrics(const RunOptions& o) const;
 };

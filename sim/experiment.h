@@ -81,6 +81,7 @@ struct RunOptions {
   std::string trace_path;       // empty: no waves
   bool progress = false;        // a redrawn progress line on stderr (a terminal)
   bool progress_lines = false;  // else a line every 10 s of host time (sim/progress.h)
+  std::string image_dir;        // where a run draws its pictures (a map); empty: none
 };
 
 // Where `--trace FILE.fst` puts a kernel's waves: FILE.KERNEL.fst beside it. Each run

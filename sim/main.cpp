@@ -1,6 +1,6 @@
 // cosim: co-simulation of FPGA-accelerated perception systems.
 //   cosim run CONFIG --out DIR [--trace FILE.fst]
-//   cosim reproduce --out DIR [--paper cabanes2019]
+//   cosim reproduce FOLDER --out DIR
 //   cosim sweep FILE --out DIR [-j N | --backend slurm ...]
 // Exit status: 0 success, 2 bad input, 3 simulation fault, 1 anything else.
 #include <stdlib.h>
@@ -22,7 +22,7 @@
 #include "sim/experiment.h"
 #include "sim/files.h"
 #include "sim/kernels.h"
-#include "sim/report.h"
+#include "sim/reproduction.h"
 #include "sim/sweep.h"
 #include "sim/trajectories.h"
 #include "sim/workers.h"
@@ -35,7 +35,7 @@ int sc_main(int argc, char** argv) {
   CLI::App app{"cosim: cycle-approximate HW/SW co-simulation of FPGA accelerators (Verilated RTL "
                "kernels in SystemC models of the Zynq PS, Xillybus and AXI4-Stream)"};
   app.require_subcommand(1);
-  std::string config, out, trace, paper = "cabanes2019";
+  std::string config, out, trace, reproduction;
   auto* run = app.add_subcommand("run", "run one experiment config");
   run->add_option("config", config, "experiment YAML (configs/experiments/)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", out, "output directory (summary.json, report.md, host.json)")->required();
@@ -46,9 +46,12 @@ int sc_main(int argc, char** argv) {
   run->add_option("--max-grid-cells", max_grid_cells,
                   "a SLAM run is refused when its grids could exceed this many cells (default 4194304)")
       ->check(CLI::PositiveNumber);
-  auto* rep = app.add_subcommand("reproduce", "reproduce a paper's published figures");
-  rep->add_option("--out", out, "output directory (figures.json, REPRODUCTION.md)")->required();
-  rep->add_option("--paper", paper, "cabanes2019 (ZedBoard segmentation) or nus2024 (SLAM on the KV260)");
+  auto* rep = app.add_subcommand("reproduce", "run a reproduction: its runs, its figures beside the published ones");
+  rep->add_option("folder", reproduction,
+                  "a folder with a reproduction.yaml, or a shipped one's name: cabanes2019 (ZedBoard segmentation), "
+                  "nus2024 (SLAM on the KV260)")
+      ->required();
+  rep->add_option("--out", out, "output directory (figures.json, REPRODUCTION.md, a folder per run)")->required();
   sim::LidarServerOptions lidar;
   auto* srv = app.add_subcommand("lidar-server", "serve LIDAR scans over HTTP, as the NUS document's simulator does");
   srv->add_option("--port", lidar.port, "TCP port (default 8080; 0 picks a free one)")->check(CLI::Range(0, 65535));
@@ -197,7 +200,8 @@ int sc_main(int argc, char** argv) {
       app->check_limits({max_grid_cells});
       app->write_run(out, opts);
     } else {
-      sim::reproduce(paper, out, opts);
+      const auto r = sim::Reproduction::load(sim::reproduction_dir(reproduction));
+      r->write(out, opts);
     }
     return 0;
   } catch (const sim::Interrupted& e) {  // SIGTERM or SIGINT: the workers are reaped

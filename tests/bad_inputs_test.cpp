@@ -155,7 +155,7 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, testing::ValuesIn(rows()),
 namespace {
 // A SLAM run long enough to be stopped while its output is staged.
 fs::path slam_config(const fs::path& dir) {
-  std::string s = slurp(kSource / "configs/experiments/nus2024.yaml");
+  std::string s = slurp(kSource / "examples/nus2024/nus2024.yaml");
   std::ofstream(dir / "experiments" / "slam.yaml") << s;
   return dir / "experiments" / "slam.yaml";
 }
@@ -225,7 +225,7 @@ TEST(BadInputEdges, TheSmallestXillybusBuffersRun) {
     const size_t b = plat.find("value: 4096", plat.find("  buffer_bytes:"));
     plat.replace(b, 11, "value: " + std::to_string(dma));
     std::ofstream(dir / "platforms" / "zedboard.yaml") << plat;
-    std::string exp = slurp(kSource / "configs/experiments/cabanes2019.yaml");
+    std::string exp = slurp(kSource / "examples/cabanes2019/cabanes2019.yaml");
     exp.replace(exp.find("points: 205300"), 14, "points: 2000");
     std::ofstream(dir / "experiments" / "cabanes2019.yaml") << exp;
     const fs::path err = fs::temp_directory_path() / ("cosim-xillybus-" + std::to_string(::getpid()) + ".stderr");

@@ -24,7 +24,7 @@ std::string slurp(const fs::path& p) {
 }
 
 std::string small_config(const std::string& extra = "") {
-  std::string s = slurp("configs/experiments/cabanes2019.yaml");
+  std::string s = slurp("examples/cabanes2019/cabanes2019.yaml");
   s.replace(s.find("points: 205300"), 14, "points: 20000");
   s += extra;
   const std::string path = std::string("configs/experiments/.test-") +
@@ -135,7 +135,7 @@ TEST(Cli, TimeLimitIsASimulationFault) {
 
 TEST(Cli, BadArgumentsExitTwo) {
   EXPECT_EQ(cosim("run"), 2);
-  EXPECT_EQ(cosim("reproduce --out /tmp/x --paper nosuch"), 2);
+  EXPECT_EQ(cosim("reproduce nosuch --out /tmp/x"), 2);
   EXPECT_EQ(cosim("--help >/dev/null"), 0);
   // Out of range, refused before a server binds (99999 would wrap to another port).
   EXPECT_EQ(cosim("lidar-server --port 99999"), 2);
@@ -162,7 +162,7 @@ TEST(Cli, OutputThatIsNotCosimsIsRefusedAndKept) {
   std::ofstream(base / "file") << "mine too";
   EXPECT_EQ(cosim("run " + cfg + " --out " + (base / "user").string()), 2);
   EXPECT_NE(slurp(stderr_file()).find("a directory cosim did not write"), std::string::npos) << slurp(stderr_file());
-  EXPECT_EQ(cosim("reproduce --out " + (base / "file").string()), 2);
+  EXPECT_EQ(cosim("reproduce cabanes2019 --out " + (base / "file").string()), 2);
   EXPECT_NE(slurp(stderr_file()).find("exists and is not a directory"), std::string::npos) << slurp(stderr_file());
   EXPECT_EQ(cosim("run " + cfg + " --out " + (base / "file" / "below").string()), 2);
   EXPECT_NE(slurp(stderr_file()).find("is not a writable directory"), std::string::npos) << slurp(stderr_file());
@@ -195,7 +195,7 @@ namespace {
 // Table I at 20,000 points with its kernels' directives line replaced, under a name of
 // its own.
 std::string kernels_variant(const std::string& name, const std::string& directives) {
-  std::string s = slurp("configs/experiments/cabanes2019.yaml");
+  std::string s = slurp("examples/cabanes2019/cabanes2019.yaml");
   s.replace(s.find("points: 205300"), 14, "points: 20000");
   s.replace(s.find("pipeline: \"off\""), 15, directives);
   const std::string path = "configs/experiments/.test-" + name + ".yaml";

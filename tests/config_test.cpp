@@ -8,14 +8,14 @@
 #include <regex>
 
 #include "sim/experiment.h"
-#include "sim/report.h"
+#include "sim/reproduction.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 std::string experiment_text() {
-  std::ifstream f("configs/experiments/cabanes2019.yaml");
+  std::ifstream f("examples/cabanes2019/cabanes2019.yaml");
   return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
@@ -43,7 +43,7 @@ std::string load_error(const std::string& path) {
 }  // namespace
 
 TEST(Config, ShippedExperimentLoads) {
-  const auto e = sim::load_experiment("configs/experiments/cabanes2019.yaml");
+  const auto e = sim::load_experiment("examples/cabanes2019/cabanes2019.yaml");
   EXPECT_EQ(e.seg.grid_w, 120);
   EXPECT_EQ(e.scene.points, 205300u);
   EXPECT_EQ(e.platform.cpu.cores, 2);
@@ -98,7 +98,7 @@ std::string platform_variant(const std::string& from, const std::string& to) {
   fs::create_directories(dir);
   std::ofstream(dir / "zedboard.yaml") << s;
   std::string e = experiment_text();
-  const std::string plat = "platform: ../platforms/zedboard.yaml";
+  const std::string plat = "platform: ../../configs/platforms/zedboard.yaml";
   EXPECT_NE(e.find(plat), std::string::npos);
   e.replace(e.find(plat), plat.size(), "platform: " + (dir / "zedboard.yaml").string());
   std::ofstream(dir / "experiment.yaml") << e;
@@ -126,10 +126,10 @@ TEST(Config, CalibrationToAnUnknownFigureIsRefused) {
     msg = x.what();
   }
   EXPECT_TRUE(std::regex_search(
-      msg, std::regex(R"(zedboard\.yaml:\d+:\d+: xillybus\.call_latency_us\.calibrated: 'p1\.hw\.og_msec' is not a figure of cabanes2019\.yaml \(did you mean 'p1\.hw\.og_ms'\?\))")))
+      msg, std::regex(R"(zedboard\.yaml:\d+:\d+: xillybus\.call_latency_us\.calibrated: 'p1\.hw\.og_msec' is not a figure of cabanes2019\.yaml or of configs/published/ \(did you mean 'p1\.hw\.og_ms'\?\))")))
       << msg;
   // The shipped platform's calibrations name real figures.
-  const auto shipped = sim::load_experiment("configs/experiments/cabanes2019.yaml");
+  const auto shipped = sim::load_experiment("examples/cabanes2019/cabanes2019.yaml");
   EXPECT_EQ(sim::calibrated_figures({&shipped.platform}, published, "cabanes2019.yaml"),
             (std::set<std::string>{"p1.sw.og_pf_ms", "p1.hw.og_ms"}));
 }

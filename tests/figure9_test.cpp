@@ -13,8 +13,8 @@
 
 #include "sim/config.h"
 #include "sim/experiment.h"
-#include "sim/figure9.h"
-#include "sim/nus2024.h"
+#include "examples/nus2024/figure9.h"
+#include "examples/nus2024/slam_experiment.h"
 #include "sw/museum.h"
 #include "sw/slam.h"
 
@@ -32,7 +32,7 @@ std::string slurp(const fs::path& p) {
 // The shipped experiment with its fine_grid line replaced by `line` ("" drops it), its
 // platforms given by absolute path, written to a file of its own.
 std::string experiment_with(const std::string& line, const std::string& name) {
-  std::string s = slurp(kSource / "configs/experiments/nus2024.yaml");
+  std::string s = slurp(kSource / "examples/nus2024/nus2024.yaml");
   const std::regex fine_grid(R"(\n  fine_grid: [a-z_]+)");
   s = std::regex_replace(s, fine_grid, line.empty() ? "" : "\n  " + line);
   s = std::regex_replace(s, std::regex(R"(\.\./platforms/)"), (kSource / "configs/platforms/").string());
@@ -85,7 +85,7 @@ TEST(Figure9, SchemaTakesBothReadingsAndRefusesOthersAtTheirPosition) {
 }
 
 TEST(Figure9, DefaultReadingIsTheConfigs) {
-  const std::string file = (kSource / "configs/experiments/nus2024.yaml").string();
+  const std::string file = (kSource / "examples/nus2024/nus2024.yaml").string();
   const std::string written = YAML::LoadFile(file)["slam"]["fine_grid"].as<std::string>();
   EXPECT_EQ(sim::fine_grid_name(sim::load_slam_experiment(file).slam.fine_grid), written);
 }

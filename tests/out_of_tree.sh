@@ -3,7 +3,7 @@
 # tests/out_of_tree/ is copied to /tmp, built in with -DCOSIM_KERNEL_DIRS and
 # -DCOSIM_APPLICATION_DIRS (no file of the repository edited), and its experiment runs
 # through the AXI4-Stream FIFO and the AXI DMA, the answer checked against the golden
-# model. The build names the user's kernel and edt_doc alone (sim/edt_variants.cpp, the
+# model. The build names the user's kernel and edt_doc alone (examples/nus2024/edt_variants.cpp, the
 # NUS analysis, still links edt_doc's golden model: issue 21), so it verilates little; it
 # still compiles the framework (minutes): label slow.
 set -euo pipefail

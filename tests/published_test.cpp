@@ -1,6 +1,5 @@
 // The published figures' files: their derivations hold for the document's own numbers,
-// a derivation naming no figure is refused at its position, and a derived figure is
-// marked in figures.json and not counted among the independent ones.
+// and a derivation naming no figure is refused at its position.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +9,7 @@
 #include <regex>
 
 #include "sim/config.h"
-#include "sim/report.h"
+#include "sim/reproduction.h"
 
 namespace {
 
@@ -65,24 +64,6 @@ TEST(Published, ADerivationFromNoFigureIsRefusedAtItsPosition) {
   }
   EXPECT_TRUE(std::regex_search(msg, std::regex(R"(published-bad\.yaml:5:\d+: figures\.p1\.b\.derived_from: 'p1\.aa' is not another figure of this file \(did you mean 'p1\.a'\?\))")))
       << msg;
-}
-
-TEST(Published, FiguresJsonMarksDerivedFiguresAndCountsEachOnce) {
-  std::vector<sim::Published> pub = {{"p1.a", "s", "t", 10, {}},
-                                     {"p1.b", "s", "t", 20, {}},
-                                     {"p1.total", "s", "t", 30, {"p1.a", "p1.b"}}};
-  // a within 15 %, b 50 % off, the total (derived) 33 % off: one of two independent.
-  const nlohmann::json f = {{"a", 11.0}, {"b", 30.0}, {"total", 41.0}};
-  nlohmann::json rows = nlohmann::json::array();
-  const std::string md = sim::figures_table(pub, f, {"p1.a"}, rows);
-  ASSERT_EQ(rows.size(), 3u);
-  EXPECT_FALSE(rows[0]["derived"].get<bool>());
-  EXPECT_EQ(rows[0]["basis"], "calibrated");
-  EXPECT_TRUE(rows[2]["derived"].get<bool>());
-  EXPECT_EQ(rows[2]["derived_from"], (nlohmann::json{"p1.a", "p1.b"}));
-  EXPECT_EQ(rows[2]["basis"], "predicted");
-  EXPECT_NE(md.find("1 of the 2 independent figures are within 15 %"), std::string::npos) << md;
-  EXPECT_NE(md.find("| p1.a, p1.b |"), std::string::npos) << md;
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The full-size RTL check's mechanism (sim/rtl_full_size.h) on small grids and a small
+// The full-size RTL check's mechanism (examples/nus2024/rtl_full_size.h) on small grids and a small
 // SLAM: the seeded draw, the offloads through the Verilated kernel and the IP's model, a
 // perturbed model reported as a fault, the config's schema. The check on the
 // reproduction's own grids is tests/slow/rtl_full_size_test.cpp (label slow).
@@ -10,8 +10,8 @@
 #include <regex>
 #include <set>
 
-#include "sim/nus2024.h"
-#include "sim/rtl_full_size.h"
+#include "examples/nus2024/slam_experiment.h"
+#include "examples/nus2024/rtl_full_size.h"
 #include "tests/random_grid.h"
 
 namespace fs = std::filesystem;
@@ -27,7 +27,7 @@ std::string slurp(const fs::path& p) {
 
 // The reproduction's config with `edits` made (each text replaced once), as a file of its own.
 std::string nus_variant(const std::vector<std::pair<std::string, std::string>>& edits, const std::string& name) {
-  std::string s = slurp("configs/experiments/nus2024.yaml");
+  std::string s = slurp("examples/nus2024/nus2024.yaml");
   for (const auto& [a, b] : edits) {
     const auto at = s.find(a);
     EXPECT_NE(at, std::string::npos) << a;
@@ -101,7 +101,7 @@ TEST(RtlFullSize, PairsTheDefaultAndTable7sDirectivesEachWithItself) {
 // Real offloads (PS program, AXI DMA, Verilated kernel / IP model) on a small grid: the
 // model agrees, and the same model given the other directive set is a fault, in one line.
 TEST(RtlFullSize, ModelAgreesWithTheRtlAndAPerturbedModelIsAFault) {
-  const sim::SlamExperiment e = sim::load_slam_experiment("configs/experiments/nus2024.yaml");
+  const sim::SlamExperiment e = sim::load_slam_experiment("examples/nus2024/nus2024.yaml");
   const std::vector<FullSizeGrids::Pick> picks{{0, "largest", 0.1, testing_support::random_grid(29, 23, 0.05, 5)}};
   const json rows = sim::check_rtl_against_model(picks, sim::full_size_pairings({}), sim::edt_offload_runner(e, "axi_dma"));
   ASSERT_EQ(rows.size(), 2u);

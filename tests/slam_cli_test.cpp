@@ -21,7 +21,7 @@ std::string slurp(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(f), {});
 }
 std::string variant(const std::string& from, const std::string& to, const std::string& name) {
-  std::string s = slurp("configs/experiments/nus2024.yaml");
+  std::string s = slurp("examples/nus2024/nus2024.yaml");
   for (auto [a, b] : {std::pair<std::string, std::string>{"count: 1000", "count: 40"},
                       {"dma_demo_words: 8294400", "dma_demo_words: 100000"},
                       {"  rtl_full_size: {", "  # rtl_full_size: {"},  // tests/rtl_full_size_test.cpp's

@@ -66,8 +66,8 @@ TEST(Applications, EveryShippedExperimentLoadsByItsKind) {
   for (const auto& k : sim::registered_applications()) kinds.insert(k.kind);
   EXPECT_EQ(kinds, (std::set<std::string>{"offload", "segmentation", "slam", "stream_loop"}));
   for (const auto& [file, kind] : std::vector<std::pair<std::string, std::string>>{
-           {"configs/experiments/cabanes2019.yaml", "segmentation"},
-           {"configs/experiments/nus2024.yaml", "slam"},
+           {"examples/cabanes2019/cabanes2019.yaml", "segmentation"},
+           {"examples/nus2024/nus2024.yaml", "slam"},
            {"configs/experiments/offload.yaml", "offload"},
            {"examples/stream_loop/kv260.yaml", "stream_loop"},
            {"examples/stream_loop/zedboard.yaml", "stream_loop"}}) {

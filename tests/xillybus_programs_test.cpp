@@ -38,10 +38,10 @@ std::string platform_variant(const std::string& tag, const std::string& from, co
 
 // Table I with 20,000 points, the program given, on the platform given.
 std::string experiment(const std::string& tag, const std::string& program, const std::string& platform = "zedboard.yaml") {
-  std::string s = slurp("configs/experiments/cabanes2019.yaml");
+  std::string s = slurp("examples/cabanes2019/cabanes2019.yaml");
   replace(s, "points: 205300", "points: 20000");
   replace(s, "  kind: xillybus\n", "  kind: xillybus\n  program: " + program + "\n");
-  replace(s, "../platforms/zedboard.yaml", "../platforms/" + platform);
+  replace(s, "platforms/zedboard.yaml", "platforms/" + platform);
   const std::string path = "configs/experiments/.test-" + test_name() + "-" + tag + ".yaml";
   std::ofstream(path) << s;
   return path;

@@ -2,7 +2,11 @@
 // and runner behind the application seam.
 #include "sim/application.h"
 #include "sim/offload.h"
-#include "sim/report.h"
+#include "sim/files.h"
+
+#include <filesystem>
+
+#include <fmt/format.h>
 
 namespace sim {
 namespace {
@@ -20,7 +24,16 @@ class OffloadApp final : public Application {
     return f;
   }
   RunResult run(const RunOptions& o) const override { return run_offload_experiment(e_, o.trace_path); }
-  void write_run(const std::string& dir, const RunOptions& o) const override { write_offload_run(dir, e_, o.trace_path); }
+  void write_result(const std::string& dir, const RunResult& r) const override {
+    Application::write_result(dir, r);
+    const nlohmann::json& f = r.summary["figures"];
+    std::string md = fmt::format("# {}: {} through {} on {}\n\n{} words in, {} words out.\n\n| part | us |\n|---|---:|\n",
+                                 e_.name, e_.kernel, e_.integration, e_.platform.name, e_.words,
+                                 r.summary["offload"]["words_out"].get<uint64_t>());
+    for (const char* k : {"setup_us", "cache_us", "compute_us", "transfer_us", "total_us", "cpu_busy_us"})
+      md += fmt::format("| {} | {:.3f} |\n", k, f[k].get<double>());
+    write_file_atomic(std::filesystem::path(dir) / "report.md", md);
+  }
 
  private:
   const std::string kind_ = "offload";

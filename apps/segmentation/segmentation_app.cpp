@@ -1,6 +1,5 @@
 // Registers the segmentation application.
 #include "apps/segmentation/segmentation_app.h"
-#include "sim/report.h"
 
 namespace sim {
 namespace {

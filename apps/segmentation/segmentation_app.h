@@ -2,9 +2,11 @@
 // application: sim/experiment.h's experiment and runner behind the application seam.
 #pragma once
 #include "sim/application.h"
-#include "sim/report.h"
+#include "sim/files.h"
 
 namespace sim {
+
+std::string segmentation_report(const Experiment& e, const nlohmann::json& summary);
 
 class SegmentationApp final : public Application {
  public:
@@ -28,8 +30,9 @@ class SegmentationApp final : public Application {
     return e_.cloud == "synthetic" ? std::vector<std::string>{} : std::vector<std::string>{e_.cloud};
   }
   RunResult run(const RunOptions& o) const override { return run_experiment(e_, o); }
-  void write_run(const std::string& dir, const RunOptions& o) const override {
-    sim::write_run(dir, e_, run_experiment(e_, o));
+  void write_result(const std::string& dir, const RunResult& r) const override {
+    Application::write_result(dir, r);
+    write_file_atomic(std::filesystem::path(dir) / "report.md", segmentation_report(e_, r.summary));
   }
   nlohmann::json check_metrics(const RunOptions& o) const override {
     const nlohmann::json s = run_isolated({e_}, o)[0].summary;

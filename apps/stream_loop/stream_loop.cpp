@@ -33,7 +33,6 @@
 #include "sim/attachment.h"
 #include "sim/files.h"
 #include "sim/kernels.h"
-#include "sim/report.h"
 
 namespace sim {
 namespace {
@@ -255,12 +254,9 @@ class StreamLoopApp final : public Application {
   const Platform& platform() const override { return e_.platform; }
   std::vector<KernelBuild> kernels() const override { return {resource_build(e_.kernel)}; }
   RunResult run(const RunOptions& o) const override { return {run_stream_loop(e_, o), json::object()}; }
-  void write_run(const std::string& dir, const RunOptions& o) const override {
-    const json s = in_children({[&] { return run_stream_loop(e_, o); }})[0];
-    StagedDir d(dir);
-    write_file_atomic(d.path() / "summary.json", s.dump(2) + "\n");
-    write_file_atomic(d.path() / "report.md", stream_loop_report(e_, s));
-    d.commit();
+  void write_result(const std::string& dir, const RunResult& r) const override {
+    Application::write_result(dir, r);
+    write_file_atomic(std::filesystem::path(dir) / "report.md", stream_loop_report(e_, r.summary));
   }
 
  private:

@@ -11,24 +11,24 @@
 
 # --- config files -----------------------------------------------------------------------
 - name: platform_is_a_directory
-  files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [[zedboard.yaml, dir.yaml]]}}
+  files: {experiments/e.yaml: {copy: examples/cabanes2019/cabanes2019.yaml, replace: [[zedboard.yaml, dir.yaml]]}}
   dirs: [platforms/dir.yaml]
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
   message: 'experiments/e\.yaml:5:11: platform: no platform file .*dir\.yaml \(is a directory\)'
 - name: platform_is_a_symlink_loop
-  files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [[zedboard.yaml, loop.yaml]]}}
+  files: {experiments/e.yaml: {copy: examples/cabanes2019/cabanes2019.yaml, replace: [[zedboard.yaml, loop.yaml]]}}
   symlinks: {platforms/loop.yaml: loop.yaml}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
   message: 'platform: no platform file .*loop\.yaml \(Too many levels of symbolic links\)'
 - name: platform_missing
-  files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [[zedboard.yaml, nosuch.yaml]]}}
+  files: {experiments/e.yaml: {copy: examples/cabanes2019/cabanes2019.yaml, replace: [[zedboard.yaml, nosuch.yaml]]}}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
   message: 'platform: no platform file .*nosuch\.yaml \(no such file\)'
 - name: experiment_name_not_utf8
-  files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['experiment: cabanes2019', 'experiment: caf\xe9'], ], raw: true}}
+  files: {experiments/e.yaml: {copy: examples/cabanes2019/cabanes2019.yaml, replace: [['experiment: cabanes2019', 'experiment: caf\xe9'], ], raw: true}}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
   message: 'experiments/e\.yaml:4:16: byte 0xe9 is not UTF-8'
@@ -39,7 +39,7 @@
   exit: 2
   message: 'platforms/zedboard\.yaml:4:10: byte 0xff is not UTF-8'
 - name: slam_experiment_name_not_utf8
-  files: {experiments/s.yaml: {copy: configs/experiments/nus2024.yaml, replace: [['experiment: nus2024', 'experiment: nus\xc3']], raw: true}}
+  files: {experiments/s.yaml: {copy: examples/nus2024/nus2024.yaml, replace: [['experiment: nus2024', 'experiment: nus\xc3']], raw: true}}
   args: [run, experiments/s.yaml, --out, out]
   exit: 2
   message: 'experiments/s\.yaml:\d+:16: byte 0xc3 is not UTF-8'
@@ -54,39 +54,39 @@
   exit: 2
   message: 'experiments/e\.yaml:\d+:\d+: '
 - name: unknown_key_with_closest
-  files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['grid_width:', 'grid_widht:']]}}
+  files: {experiments/e.yaml: {copy: examples/cabanes2019/cabanes2019.yaml, replace: [['grid_width:', 'grid_widht:']]}}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
   message: "experiments/e\\.yaml:18:3: segmentation\\.grid_widht: unknown key \\(did you mean 'grid_width'\\?\\)"
 - name: wrong_type
-  files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['points: 205300', 'points: many']]}}
+  files: {experiments/e.yaml: {copy: examples/cabanes2019/cabanes2019.yaml, replace: [['points: 205300', 'points: many']]}}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
   message: "experiments/e\\.yaml:8:11: workload\\.points: expected an integer, got 'many'"
 - name: out_of_range
-  files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['grid_width: 120', 'grid_width: 200']]}}
+  files: {experiments/e.yaml: {copy: examples/cabanes2019/cabanes2019.yaml, replace: [['grid_width: 120', 'grid_width: 200']]}}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
   message: 'segmentation\.grid_width: 200 is out of range \[1, 128\]'
 - name: key_given_twice
-  files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['grid_height: 120', "grid_height: 120\n  grid_width: 64"]]}}
+  files: {experiments/e.yaml: {copy: examples/cabanes2019/cabanes2019.yaml, replace: [['grid_height: 120', "grid_height: 120\n  grid_width: 64"]]}}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
   message: 'segmentation\.grid_width: given twice \(first at line 18\)'
 - name: fixed_point_pipelined
-  files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['pipeline: "off"', "pipeline: og\n  datatype: fixed16"]]}}
+  files: {experiments/e.yaml: {copy: examples/cabanes2019/cabanes2019.yaml, replace: [['pipeline: "off"', "pipeline: og\n  datatype: fixed16"]]}}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
   message: 'kernels\.pipeline: the pipelined kernels are built for float32 only'
 - name: slam_grid_too_fine
   files:
-    experiments/s.yaml: {copy: configs/experiments/nus2024.yaml, replace: [['hall_m: 38', 'hall_m: 500'], ['pixel_m: 0.2 ', 'pixel_m: 0.01']]}
+    experiments/s.yaml: {copy: examples/nus2024/nus2024.yaml, replace: [['hall_m: 38', 'hall_m: 500'], ['pixel_m: 0.2 ', 'pixel_m: 0.01']]}
   args: [run, experiments/s.yaml, --out, out]
   exit: 2
   message: 'experiments/s\.yaml:\d+:12: slam\.pixel_m: 0\.01 m makes grids of up to 100\d{6} cells a scan .*--max-grid-cells'
 - name: slam_hall_too_small_for_its_exhibits
   files:
-    experiments/s.yaml: {copy: configs/experiments/nus2024.yaml, replace: [['hall_m: 38', 'hall_m: 9']]}
+    experiments/s.yaml: {copy: examples/nus2024/nus2024.yaml, replace: [['hall_m: 38', 'hall_m: 9']]}
   args: [run, experiments/s.yaml, --out, out]
   exit: 2
   message: 'workload\.hall_m 9: no room for 8 exhibits clear of the walk \(0 placed\)'
@@ -119,21 +119,21 @@
 - name: carmen_pose_1e308
   files:
     scans.log: "FLASER 4 1 1 1 1 1e308 0 0 0 0 0 1.5 host 1.5\n"
-    experiments/s.yaml: {copy: configs/experiments/nus2024.yaml, replace: [['scans: synthetic', 'scans: ../scans.log']]}
+    experiments/s.yaml: {copy: examples/nus2024/nus2024.yaml, replace: [['scans: synthetic', 'scans: ../scans.log']]}
   args: [run, experiments/s.yaml, --out, out]
   exit: 2
   message: 'scans\.log:1: FLASER pose \(1e308, 0\) is beyond 1e\+06 m'
 - name: carmen_odometry_jump_1e15
   files:
     scans.log: "FLASER 4 1 1 1 1 0 0 0 0 0 0 1.5 host 1.5\nFLASER 4 1 1 1 1 0 0 0 1e15 0 0 1.6 host 1.6\n"
-    experiments/s.yaml: {copy: configs/experiments/nus2024.yaml, replace: [['scans: synthetic', 'scans: ../scans.log']]}
+    experiments/s.yaml: {copy: examples/nus2024/nus2024.yaml, replace: [['scans: synthetic', 'scans: ../scans.log']]}
   args: [run, experiments/s.yaml, --out, out]
   exit: 2
   message: 'scans\.log:2: FLASER odom \(1e15, 0\) is beyond'
 - name: carmen_range_missing
   files:
     scans.log: "FLASER 4 1 1 1 0 0 0 0 0 0 1.5 12 1.5\n"
-    experiments/s.yaml: {copy: configs/experiments/nus2024.yaml, replace: [['scans: synthetic', 'scans: ../scans.log']]}
+    experiments/s.yaml: {copy: examples/nus2024/nus2024.yaml, replace: [['scans: synthetic', 'scans: ../scans.log']]}
   args: [run, experiments/s.yaml, --out, out]
   exit: 2
   message: 'scans\.log:1: FLASER line has 13 fields after its tag, expected 14'
@@ -150,7 +150,7 @@
 - name: carmen_line_of_6_mb
   files:
     scans.log: {repeat: "1 ", times: 3000000}
-    experiments/s.yaml: {copy: configs/experiments/nus2024.yaml, replace: [['scans: synthetic', 'scans: ../scans.log']]}
+    experiments/s.yaml: {copy: examples/nus2024/nus2024.yaml, replace: [['scans: synthetic', 'scans: ../scans.log']]}
   args: [run, experiments/s.yaml, --out, out]
   exit: 2
   message: 'scans\.log:1: a line of more than 4196352 bytes, longer than a scan of 65536 beams makes'
@@ -167,20 +167,20 @@
 - name: cloud_nan
   files:
     cloud.txt: "1,2,3\n4,nan,6\n"
-    experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['cloud: synthetic', 'cloud: ../cloud.txt']]}
+    experiments/e.yaml: {copy: examples/cabanes2019/cabanes2019.yaml, replace: [['cloud: synthetic', 'cloud: ../cloud.txt']]}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
   message: 'cloud\.txt:2: coordinate is NaN or infinite'
 - name: cloud_bin_truncated
   files:
     cloud.bin: "0123456789abcdefXYZ"
-    experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['cloud: synthetic', 'cloud: ../cloud.bin']]}
+    experiments/e.yaml: {copy: examples/cabanes2019/cabanes2019.yaml, replace: [['cloud: synthetic', 'cloud: ../cloud.bin']]}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
   message: 'cloud\.bin: point 1: truncated \(19 bytes'
 - name: cloud_is_a_directory
   dirs: [cloud.bin]
-  files: {experiments/e.yaml: {copy: configs/experiments/cabanes2019.yaml, replace: [['cloud: synthetic', 'cloud: ../cloud.bin']]}}
+  files: {experiments/e.yaml: {copy: examples/cabanes2019/cabanes2019.yaml, replace: [['cloud: synthetic', 'cloud: ../cloud.bin']]}}
   args: [run, experiments/e.yaml, --out, out]
   exit: 2
   message: 'cloud\.bin: is a directory'
@@ -240,7 +240,7 @@
   args: [lidar-server, --port, "99999"]
   exit: 2
   message: '--port'
-- name: reproduce_unknown_paper
-  args: [reproduce, --out, out, --paper, nosuch]
+- name: reproduce_unknown_reproduction
+  args: [reproduce, nosuch, --out, out]
   exit: 2
   message: 'nosuch'

@@ -26,7 +26,7 @@ TEST(RtlFullSizeSlow, ReproductionGridsAgreeWithTheModel) {
   const fs::path err = fs::temp_directory_path() / "cosim-rtl-full-size-nus2024.stderr";
   fs::remove_all(out);
   const std::string cmd =
-      std::string(COSIM_BINARY) + " run configs/experiments/nus2024.yaml --out " + out.string() + " 2>" + err.string();
+      std::string(COSIM_BINARY) + " run examples/nus2024/nus2024.yaml --out " + out.string() + " 2>" + err.string();
   ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << slurp(err);
   const json s = json::parse(slurp(out / "summary.json"));
   const json& c = s["accelerator"]["rtl_full_size"];

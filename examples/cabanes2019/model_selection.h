@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "sim/experiment.h"
-#include "sim/report.h"
+#include "sim/reproduction.h"
 
 namespace sim {
 
@@ -30,10 +30,8 @@ struct ReadingScore {
 
 
 // Runs every combination (in parallel processes) and scores each.
-std::vector<ReadingScore> select_readings(const Experiment& base, const std::vector<Published>& published,
-                                          const RunOptions& o);
+std::vector<ReadingScore> select_readings(const Experiment& base, const Reproduction& r, const RunOptions& o);
 // The REPRODUCTION.md section: the table, the text's combination and the numbers' best.
-std::string selection_section(const Experiment& base, const std::vector<Published>& published,
-                              const std::vector<ReadingScore>& scores);
+std::string selection_section(const Experiment& base, const Reproduction& r, const std::vector<ReadingScore>& scores);
 
 }  // namespace sim

@@ -3,11 +3,11 @@
 experiment: nus2024
 kind: slam
 platforms:
-  desktop: ../platforms/desktop.yaml
-  kria: ../platforms/kv260.yaml
-  esp32: ../platforms/esp32s3.yaml
+  desktop: ../../configs/platforms/desktop.yaml
+  kria: ../../configs/platforms/kv260.yaml
+  esp32: ../../configs/platforms/esp32s3.yaml
   # The document states no compiler flags (GCC with none compiles at -O0): the report sets
-  # each of these builds beside the desktop's own (sim/desktop_builds.h).
+  # each of these builds beside the desktop's own (examples/nus2024/desktop_builds.h).
   desktop_other_mixes: [x86_64-gcc12-O0]
 workload:
   scans: synthetic            # or a CSV (one scan a row) or a CARMEN .log
@@ -28,7 +28,7 @@ slam:
   # before each refinement match (LaserSLAM main.m's commented-out line), or key_scans,
   # with the coarse grid after a key scan (main.m as it runs). every_scan is the reading
   # Figure 9's 13-to-1 transforms, 15.3.2's per-scan EDT2 and Table 8's 400 x 400 input
-  # a scan support; REPRODUCTION.md shows both (sim/figure9.h).
+  # a scan support; REPRODUCTION.md shows both (examples/nus2024/figure9.h).
   fine_grid: every_scan
 accelerator:
   integration: axi_dma        # or axis_fifo: the AXI4-Stream FIFO by programmed I/O (15.3.4.2)

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/nus2024.h"
+#include "examples/nus2024/slam_experiment.h"
 
 namespace sim {
 

@@ -82,7 +82,7 @@ std::vector<DirectivePairing> full_size_pairings(hls::EdtDirectives configured);
 
 // One grid through the co-simulated offload under `d`: the Verilated kernel (rtl) or the
 // IP's model; returns at least {seconds, kernel_cycles} and throws SimulationFault if the
-// map is not the software's (sim/nus2024.h's edt_offload_runner, through
+// map is not the software's (examples/nus2024/slam_experiment.h's edt_offload_runner, through
 // kRtlFullSizeIntegration).
 using EdtOffloadRun = std::function<nlohmann::json(hls::EdtDirectives d, const sw::BinaryGrid& g, bool rtl)>;
 

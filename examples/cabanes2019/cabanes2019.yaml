@@ -2,7 +2,7 @@
 # filtering) and box slicing, all-software vs the three HLS IPs over Xillybus.
 kind: segmentation
 experiment: cabanes2019
-platform: ../platforms/zedboard.yaml
+platform: ../../configs/platforms/zedboard.yaml
 workload:
   cloud: synthetic            # or a KITTI .bin / x,y,z text file, relative to this file
   points: 205300              # Table I

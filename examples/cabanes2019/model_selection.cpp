@@ -1,4 +1,4 @@
-#include "sim/selection.h"
+#include "examples/cabanes2019/model_selection.h"
 
 #include <cmath>
 #include <functional>
@@ -32,8 +32,7 @@ std::string describe(const Reading& r, size_t platform_buffers) {
 
 }  // namespace
 
-std::vector<ReadingScore> select_readings(const Experiment& base, const std::vector<Published>& published,
-                                          const RunOptions& o) {
+std::vector<ReadingScore> select_readings(const Experiment& base, const Reproduction& reproduction, const RunOptions& o) {
   const size_t platform_buffers = base.platform.xillybus.dma_buffer_bytes;
   std::vector<Reading> readings;
   for (const char* program : {"two_threads", "alternate", "write_then_read"})
@@ -65,11 +64,11 @@ std::vector<ReadingScore> select_readings(const Experiment& base, const std::vec
       scores.push_back(s);
       continue;
     }
-    s.figures = answers[i]["figures"];
-    for (const auto& p : published) {
-      const std::string key = p.id.substr(3);
-      if (!s.figures.contains(key) || p.derived()) continue;
-      const double err = (s.figures[key].get<double>() / p.value - 1) * 100;
+    s.figures = answers[i];
+    for (const auto& p : reproduction.published()) {
+      const auto v = reproduction.figure_in(p.id, s.figures);
+      if (!v || p.derived()) continue;
+      const double err = (*v / p.value - 1) * 100;
       ++s.independent;
       if (std::abs(err) <= 15) ++s.within;
       if (std::abs(err) > std::abs(s.largest_error_pct)) {
@@ -82,12 +81,16 @@ std::vector<ReadingScore> select_readings(const Experiment& base, const std::vec
   return scores;
 }
 
-std::string selection_section(const Experiment& base, const std::vector<Published>& published,
+std::string selection_section(const Experiment& base, const Reproduction& reproduction,
                               const std::vector<ReadingScore>& scores) {
   const size_t platform_buffers = base.platform.xillybus.dma_buffer_bytes;
+  // The figures a run reports (not the resources, which no reading moves).
   std::vector<const Published*> shown;
-  for (const auto& p : published)
-    if (p.id.rfind("p1.res.", 0) != 0) shown.push_back(&p);
+  const ReadingScore* ran = nullptr;
+  for (const auto& s : scores)
+    if (s.fault.empty()) ran = ran ? ran : &s;
+  for (const auto& p : reproduction.published())
+    if (ran && reproduction.figure_in(p.id, ran->figures)) shown.push_back(&p);
   std::string md =
       "\n## Model selection: the readings the paper leaves open\n\n"
       "Each combination of the Xillybus program (`integration.program`), the bytes a call (`integration.chunk_bytes`) "
@@ -95,7 +98,7 @@ std::string selection_section(const Experiment& base, const std::vector<Publishe
       "all of Table II. `write_then_read` also runs with 4 MiB of host read buffers a stream, what an IP Core "
       "Factory core built for it could have. *Within 15 %* counts the independent figures (the stages' times; "
       "the totals and speedups are derived from them and not counted again); two of them are calibrated under "
-      "the default reading (`p1.sw.og_pf_ms`, `p1.hw.og_ms`). Not part of figures.json; `cosim reproduce --paper "
+      "the default reading (`p1.sw.og_pf_ms`, `p1.hw.og_ms`). Not part of figures.json; `cosim reproduce "
       "cabanes2019` regenerates it.\n\n"
       "| program | bytes a call | box slicing input | host read buffers | within 15 % | largest error |";
   for (const auto* p : shown) md += " " + p->id + " |";
@@ -125,8 +128,7 @@ std::string selection_section(const Experiment& base, const std::vector<Publishe
       best = &s;
     md += fmt::format(" {} of {} | {:+.1f} % ({}) |", s.within, s.independent, s.largest_error_pct, s.largest_id);
     for (const auto* p : shown) {
-      const std::string key = p->id.substr(3);
-      const double v = s.figures[key].get<double>();
+      const double v = *reproduction.figure_in(p->id, s.figures);
       md += fmt::format(" {:.1f} ({:+.0f} %) |", v, (v / p->value - 1) * 100);
     }
     md += "\n";

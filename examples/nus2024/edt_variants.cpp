@@ -1,4 +1,4 @@
-#include "sim/edt_variants.h"
+#include "examples/nus2024/edt_variants.h"
 
 #include <cmath>
 #include <filesystem>

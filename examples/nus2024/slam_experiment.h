@@ -8,7 +8,7 @@
 
 #include "hls/edt.h"
 #include "sim/experiment.h"
-#include "sim/rtl_full_size.h"
+#include "examples/nus2024/rtl_full_size.h"
 #include "sw/museum.h"
 #include "sw/odometry_noise.h"
 #include "sw/slam.h"
@@ -31,7 +31,7 @@ struct SlamExperiment {
   hls::EdtDirectives directives;
   std::string integration = "axi_dma";  // or axis_fifo: the document's alternative (15.3.4.2)
   models::AxisFifoIpParams fifo;        // with axis_fifo
-  // The desktop's other builds' mix tables (sim/desktop_builds.h): an open reading.
+  // The desktop's other builds' mix tables (examples/nus2024/desktop_builds.h): an open reading.
   std::vector<std::string> desktop_other_mixes;
   std::optional<RtlFullSizeParams> rtl_full_size;  // accelerator.rtl_full_size: the RTL at full size
 };

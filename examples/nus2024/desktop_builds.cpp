@@ -1,4 +1,4 @@
-#include "sim/desktop_builds.h"
+#include "examples/nus2024/desktop_builds.h"
 
 #include <cmath>
 #include <filesystem>

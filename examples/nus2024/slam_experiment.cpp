@@ -1,4 +1,4 @@
-#include "sim/nus2024.h"
+#include "examples/nus2024/slam_experiment.h"
 
 #include <chrono>
 #include <filesystem>
@@ -8,10 +8,10 @@
 #include <systemc>
 
 #include "hls/edt.h"
-#include "sim/figure9.h"
+#include "examples/nus2024/figure9.h"
 #include "sim/files.h"
 #include "sim/lidar_server.h"
-#include "sim/desktop_builds.h"
+#include "examples/nus2024/desktop_builds.h"
 #include "sim/images.h"
 #include "sim/kernels.h"
 #include "sim/plots.h"
@@ -83,7 +83,7 @@ SlamExperiment load_slam_experiment(const std::string& file, const TreeSource* s
     if (e.slam.max_dist != hls::kEdtMaxDist)
       s.fail(YAML::Node(), "max_dist", fmt::format("the EDT kernel is built for max_dist {}", hls::kEdtMaxDist));
     const std::string edt = s.choice("edt", {"bounded", "exact", "naive"}, "bounded");
-    // When the fine grid is built: the reading of Figure 9's two transforms (sim/figure9.h).
+    // When the fine grid is built: the reading of Figure 9's two transforms (examples/nus2024/figure9.h).
     e.slam.fine_grid = s.choice("fine_grid", {"key_scans", "every_scan"}, fine_grid_name(kDefaultFineGrid)) == "every_scan"
                            ? sw::FineGrid::every_scan
                            : sw::FineGrid::key_scans;

@@ -1,8 +1,8 @@
 // Scan-to-map 2D SLAM with its Euclidean distance transform offloaded (desktop, KV260,
-// ESP32 + edge): sim/nus2024.h's experiment and runner behind the application seam.
+// ESP32 + edge): slam_experiment.h's experiment and runner behind the application seam.
 #include "sim/application.h"
-#include "sim/nus2024.h"
-#include "sim/report.h"
+#include "examples/nus2024/slam_experiment.h"
+#include "sim/files.h"
 
 namespace sim {
 namespace {
@@ -12,6 +12,7 @@ class SlamApp final : public Application {
   explicit SlamApp(SlamExperiment e) : e_(std::move(e)) {}
   const std::string& kind() const override { return kind_; }
   const Platform& platform() const override { return e_.kria; }
+  std::vector<const Platform*> platforms() const override { return {&e_.desktop, &e_.kria, &e_.esp32}; }
   std::vector<KernelBuild> kernels() const override {
     std::map<std::string, int> params{{"UNROLL", e_.directives.unroll}};
     if (e_.directives.merge) params["MERGE"] = 1;
@@ -21,8 +22,11 @@ class SlamApp final : public Application {
     return e_.data == "synthetic" ? std::vector<std::string>{} : std::vector<std::string>{e_.data};
   }
   void check_limits(const RunLimits& l) const override { check_slam_grid_size(e_, l.max_grid_cells); }
-  RunResult run(const RunOptions& o) const override { return run_slam_experiment(e_, o); }
-  void write_run(const std::string& dir, const RunOptions& o) const override { write_slam_run(dir, e_, o); }
+  RunResult run(const RunOptions& o) const override { return run_slam_experiment(e_, o, o.image_dir); }
+  void write_result(const std::string& dir, const RunResult& r) const override {
+    Application::write_result(dir, r);
+    write_file_atomic(std::filesystem::path(dir) / "report.md", slam_report(e_, r.summary));
+  }
   nlohmann::json check_metrics(const RunOptions& o) const override {
     const nlohmann::json s = in_children({[&] { return run_slam_experiment(e_, o).summary; }})[0];
     return {{"cycles", {{"edt", s["accelerator"]["edt_kernel_cycles_all_grids"]},

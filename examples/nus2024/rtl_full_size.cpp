@@ -1,4 +1,4 @@
-#include "sim/rtl_full_size.h"
+#include "examples/nus2024/rtl_full_size.h"
 
 #include <algorithm>
 #include <chrono>

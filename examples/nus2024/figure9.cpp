@@ -1,4 +1,4 @@
-#include "sim/figure9.h"
+#include "examples/nus2024/figure9.h"
 
 #include <algorithm>
 #include <cmath>
@@ -228,7 +228,7 @@ std::string figure9_markdown(const json& f9) {
       "as LaserSLAM's main.m does; `every_scan`, before every refinement match, as main.m's commented-out "
       "`gridMap = OccuGrid(localMap, pixelSize/2)` would (weihaotobe94/LaserSLAM @ ec0491b0, main.m, step 4). Both build "
       "the same grids from the same local map, so the poses are the same; only the work differs. **Default: `{}`** "
-      "(`configs/experiments/nus2024.yaml`); `{}` beside it. Seconds are on the desktop's cost model. Its `cpi_scale` "
+      "(`examples/nus2024/nus2024.yaml`); `{}` beside it. Seconds are on the desktop's cost model. Its `cpi_scale` "
       "and the KV260's are fitted to the document's totals under the default; for `{}` they are fitted again under it, "
       "to the same figures (desktop {:.4f}, KV260 {:.4f}), so that its seconds compare too.\n\n",
       def, other, other, o["cpi_scale_refitted"]["desktop"].get<double>(), o["cpi_scale_refitted"]["kria"].get<double>());
