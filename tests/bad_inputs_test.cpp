@@ -34,6 +34,13 @@ std::string slurp(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
+// An example's experiment as it reads from the scratch directory's experiments/.
+std::string in_scratch(std::string text) {
+  for (size_t at; (at = text.find("../../configs/platforms/")) != std::string::npos;)
+    text.replace(at, 24, "../platforms/");
+  return text;
+}
+
 // \xNN as the byte NN.
 std::string raw_bytes(const std::string& s) {
   std::string out;
@@ -51,7 +58,7 @@ std::string raw_bytes(const std::string& s) {
 std::string content_of(const YAML::Node& spec) {
   if (spec.IsScalar()) return spec.as<std::string>();
   std::string text;
-  if (spec["copy"]) text = slurp(kSource / spec["copy"].as<std::string>());
+  if (spec["copy"]) text = in_scratch(slurp(kSource / spec["copy"].as<std::string>()));
   if (spec["repeat"])
     for (int i = 0, n = spec["times"].as<int>(); i < n; ++i) text += spec["repeat"].as<std::string>();
   for (const auto& r : spec["replace"]) {
@@ -104,13 +111,17 @@ int run_cosim(const std::vector<std::string>& args, const fs::path& cwd, const f
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// A scratch directory: copies of configs/experiments and configs/platforms.
+// A scratch directory: copies of configs/experiments and configs/platforms, and the
+// examples' experiments beside the former (examples/NAME/NAME.yaml as experiments/NAME.yaml).
 fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("cosim-bad-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   for (const char* sub : {"experiments", "platforms"})
     fs::copy(kSource / "configs" / sub, d / sub, fs::copy_options::recursive);
+  for (const char* example : {"cabanes2019", "nus2024"})
+    std::ofstream(d / "experiments" / (std::string(example) + ".yaml"))
+        << in_scratch(slurp(kSource / "examples" / example / (std::string(example) + ".yaml")));
   return d;
 }
 
@@ -155,7 +166,7 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, testing::ValuesIn(rows()),
 namespace {
 // A SLAM run long enough to be stopped while its output is staged.
 fs::path slam_config(const fs::path& dir) {
-  std::string s = slurp(kSource / "examples/nus2024/nus2024.yaml");
+  std::string s = in_scratch(slurp(kSource / "examples/nus2024/nus2024.yaml"));
   std::ofstream(dir / "experiments" / "slam.yaml") << s;
   return dir / "experiments" / "slam.yaml";
 }
@@ -185,7 +196,9 @@ TEST(BadInputSignals, AStoppedRunLeavesNoStagedDirectory) {
     ::kill(pid, sig);
     int status = 0;
     ::waitpid(pid, &status, 0);
-    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << status;
+    // Killed by it, or (the run in a worker, reaped) exiting 128 + its number, as a shell says.
+    EXPECT_TRUE((WIFSIGNALED(status) && WTERMSIG(status) == sig) || (WIFEXITED(status) && WEXITSTATUS(status) == 128 + sig))
+        << status;
     EXPECT_FALSE(has_staged(dir)) << "signal " << sig;
     EXPECT_FALSE(fs::exists(dir / "out"));
     fs::remove_all(dir);
@@ -225,7 +238,7 @@ TEST(BadInputEdges, TheSmallestXillybusBuffersRun) {
     const size_t b = plat.find("value: 4096", plat.find("  buffer_bytes:"));
     plat.replace(b, 11, "value: " + std::to_string(dma));
     std::ofstream(dir / "platforms" / "zedboard.yaml") << plat;
-    std::string exp = slurp(kSource / "examples/cabanes2019/cabanes2019.yaml");
+    std::string exp = in_scratch(slurp(kSource / "examples/cabanes2019/cabanes2019.yaml"));
     exp.replace(exp.find("points: 205300"), 14, "points: 2000");
     std::ofstream(dir / "experiments" / "cabanes2019.yaml") << exp;
     const fs::path err = fs::temp_directory_path() / ("cosim-xillybus-" + std::to_string(::getpid()) + ".stderr");

@@ -35,7 +35,7 @@ std::string experiment_with(const std::string& line, const std::string& name) {
   std::string s = slurp(kSource / "examples/nus2024/nus2024.yaml");
   const std::regex fine_grid(R"(\n  fine_grid: [a-z_]+)");
   s = std::regex_replace(s, fine_grid, line.empty() ? "" : "\n  " + line);
-  s = std::regex_replace(s, std::regex(R"(\.\./platforms/)"), (kSource / "configs/platforms/").string());
+  s = std::regex_replace(s, std::regex(R"(\.\./\.\./configs/platforms/)"), (kSource / "configs/platforms/").string());
   const fs::path path = fs::temp_directory_path() / ("cosim-figure9-" + name + "-" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(path) << s;
   return path.string();

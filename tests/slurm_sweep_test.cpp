@@ -65,7 +65,7 @@ class SlurmSweep : public ::testing::Test {
   std::string sweep_file(const std::string& body) {
     const std::string path = std::string("configs/sweeps/.test-slurm-") +
                              ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
-    std::ofstream(path) << "sweep: test\nbase: ../experiments/cabanes2019.yaml\nreport: {latency: figures.hw.total_ms}\n"
+    std::ofstream(path) << "sweep: test\nbase: ../../examples/cabanes2019/cabanes2019.yaml\nreport: {latency: figures.hw.total_ms}\n"
                         << body;
     return path;
   }

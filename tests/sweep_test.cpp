@@ -43,7 +43,7 @@ fs::path scratch() {
 }
 
 std::string sweep_file(const std::string& body) {
-  return testing_support::test_sweep("../experiments/cabanes2019.yaml", "figures.hw.total_ms", body);
+  return testing_support::test_sweep("../../examples/cabanes2019/cabanes2019.yaml", "figures.hw.total_ms", body);
 }
 std::string refusal(const std::string& body) { return testing_support::sweep_refusal(sweep_file(body)); }
 
@@ -311,7 +311,7 @@ TEST(Sweep, HugeConstraintsAndAxisProductsAreRefusedInOneLine) {
 
 TEST(Sweep, ScalarPlotsAndADirectoryAsBaseAreRefusedAtTheirPosition) {
   const std::string f = "configs/sweeps/.test-ScalarPlotsAndADirectoryAsBaseAreRefusedAtTheirPosition.yaml";
-  std::ofstream(f) << "sweep: test\nbase: ../experiments/cabanes2019.yaml\naxes: {workload.points: [1000]}\n"
+  std::ofstream(f) << "sweep: test\nbase: ../../examples/cabanes2019/cabanes2019.yaml\naxes: {workload.points: [1000]}\n"
                       "report:\n  latency: figures.hw.total_ms\n  plots: [workload.points]\n";
   const fs::path d = scratch();
   EXPECT_EQ(cosim("sweep " + f + " --out " + (d / "o").string(), d / "err"), 2);
@@ -359,7 +359,7 @@ TEST(Sweep, SigtermKillsAndReapsTheWorkersAndLeavesNothingHalfWritten) {
 
 TEST(Sweep, ReproduceSentSigtermKillsItsWorkersAndRemovesItsStagedOutput) {
   const fs::path d = scratch();
-  const pid_t pid = start_cosim({"reproduce", "--out", (d / "r").string()}, d / "err");
+  const pid_t pid = start_cosim({"reproduce", "cabanes2019", "--out", (d / "r").string()}, d / "err");
   const auto [status, workers] = signal_with_workers(pid, 1, SIGTERM);
   ASSERT_GE(workers.size(), 1u) << slurp(d / "err");
   ASSERT_TRUE(WIFEXITED(status)) << slurp(d / "err");
@@ -380,7 +380,7 @@ TEST(Sweep, SighupKillsAndReapsTheWorkersOfASweepAndOfReproduce) {
   EXPECT_NE(slurp(d / "err").find("cosim: interrupted by SIGHUP\n"), std::string::npos) << slurp(d / "err");
   for (pid_t w : workers) EXPECT_NE(::kill(w, 0), 0) << "worker " << w << " outlived the sweep";
   EXPECT_FALSE(fs::exists(d / "o/points.csv"));
-  const pid_t rep = start_cosim({"reproduce", "--out", (d / "r").string()}, d / "err");
+  const pid_t rep = start_cosim({"reproduce", "cabanes2019", "--out", (d / "r").string()}, d / "err");
   const auto [rstatus, rworkers] = signal_with_workers(rep, 1, SIGHUP);
   ASSERT_GE(rworkers.size(), 1u) << slurp(d / "err");
   ASSERT_TRUE(WIFEXITED(rstatus)) << slurp(d / "err");

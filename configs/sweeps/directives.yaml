@@ -4,7 +4,7 @@
 # hls/SCHEDULE.md), with the paper's one Xillybus call
 # per point (12-byte writes) and with 4 kB writes.
 sweep: directives
-base: ../experiments/cabanes2019.yaml
+base: ../../examples/cabanes2019/cabanes2019.yaml
 axes:
   kernels.pipeline: ["off", og, og+pf, og+pf+bs]
   integration.chunk_bytes: [12, 4096]

@@ -4,7 +4,7 @@
 # maps make grids from about 200 to 400 cells a side. 300 scans a point (the full 1000
 # take three times as long, with the same shape).
 sweep: edt_directives
-base: ../experiments/nus2024.yaml
+base: ../../examples/nus2024/nus2024.yaml
 axes:
   accelerator.unroll: [1, 8]
   accelerator.loop_merge: [false, true]

@@ -197,7 +197,7 @@
   message: '--trace waves: is a directory; name a file in it'
 - name: out_is_a_file
   files: {afile: x}
-  args: [reproduce, --out, afile]
+  args: [reproduce, cabanes2019, --out, afile]
   exit: 2
   message: '--out afile: exists and is not a directory'
 - name: out_holds_foreign_files

@@ -5,7 +5,7 @@
 # well, the Q16.16 kernels do not fit the XC7Z020 by our RTL's LUTs; with box slicing on
 # the A9 they do.
 sweep: datatype
-base: ../experiments/cabanes2019.yaml
+base: ../../examples/cabanes2019/cabanes2019.yaml
 axes:
   kernels.datatype: [float32, fixed16]
   mapping.box_slicing: [hw, sw]

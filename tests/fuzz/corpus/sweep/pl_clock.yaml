@@ -3,7 +3,7 @@
 # out: the schedule's operator latencies are those Vivado HLS gives at 10 ns, and a faster
 # clock would need a deeper schedule, which is not modelled.
 sweep: pl_clock
-base: ../experiments/cabanes2019.yaml
+base: ../../examples/cabanes2019/cabanes2019.yaml
 zip:
   - platform.pl.clock_mhz: [50, 75, 100]
     kernels.clock_period_ns: [20, 13.333333333, 10]

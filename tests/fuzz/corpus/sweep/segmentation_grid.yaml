@@ -2,7 +2,7 @@
 # 40 x 40 m (the kernels' BRAM arrays hold 128 x 128), at two cloud sizes. The cells the
 # segmentation marks active, the points it keeps, and the hardware time, per point.
 sweep: segmentation_grid
-base: ../experiments/cabanes2019.yaml
+base: ../../examples/cabanes2019/cabanes2019.yaml
 axes:
   workload.points: [100000, 205300]
 zip:
