@@ -151,6 +151,41 @@ TEST_F(Folder, AnotherDocumentsCalibrationMakesNothingHereCalibrated) {
   EXPECT_TRUE(sim::Reproduction::load(dir_.string())->calibrated().empty());
 }
 
+// The whole command on the user's folder: its run, figures.json and REPRODUCTION.md; and
+// a pointer the run's summary lacks refused with nothing left behind.
+TEST_F(Folder, ReproduceRunsTheFolderIntoFiguresJsonAndItsReport) {
+  std::string y = good();
+  replace(y, "loop:/figures/a", "loop:/figures/iteration_us");
+  replace(y, "loop:/figures/b", "loop:/figures/work_us");
+  replace(y, "loop:/figures/total", "loop:/figures/total_us");
+  write(y);
+  const fs::path out = dir_ / "out";
+  auto reproduce = [&] {
+    const std::string cmd = std::string(COSIM_BINARY) + " reproduce " + dir_.string() + " --out " + out.string() +
+                            " 2>" + (dir_ / "err").string();
+    return WEXITSTATUS(std::system(cmd.c_str()));
+  };
+  ASSERT_EQ(reproduce(), 0) << slurp(dir_ / "err");
+  const auto figures = nlohmann::json::parse(slurp(out / "figures.json"));
+  ASSERT_EQ(figures.size(), 3u);
+  EXPECT_EQ(figures[0]["id"], "board.a_ms");
+  EXPECT_EQ(figures[0]["basis"], "calibrated");
+  const auto summary = nlohmann::json::parse(slurp(out / "loop" / "summary.json"));
+  EXPECT_EQ(figures[2]["simulated"], summary["figures"]["total_us"]);
+  const std::string md = slurp(out / "REPRODUCTION.md");
+  EXPECT_EQ(md.rfind("# My board\n", 0), 0u) << md;
+  EXPECT_NE(md.find("Measured on our bench."), std::string::npos) << md;
+  EXPECT_NE(md.find("fitted to `board.a_ms`"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(out / "loop" / "report.md"));
+
+  fs::remove_all(out);
+  write(good());
+  EXPECT_EQ(reproduce(), 2);
+  EXPECT_NE(slurp(dir_ / "err").find("board.a_ms: run loop's summary.json has nothing at /figures/a"), std::string::npos)
+      << slurp(dir_ / "err");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Reproduction, TheShippedExamplesLoadAndMapEveryFigureTheyReport) {
   for (const char* name : {"cabanes2019", "nus2024"}) {
     const auto r = sim::Reproduction::load(sim::reproduction_dir(name));
