@@ -5,6 +5,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build ccache pkg-config python3 bc
+  python3-yaml         # scripts/calibrate.py reads the reproduction folders
   verilator            # RTL -> C++ models of the kernels
   libsystemc-dev       # SystemC 2.3.4 with TLM (built for C++17)
   libeigen3-dev libgtest-dev libfmt-dev libyaml-cpp-dev
