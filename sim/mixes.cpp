@@ -70,6 +70,33 @@ models::MixTable load_mix_table(const std::string& file, const TreeSource* sourc
   return t;
 }
 
+UserMix load_user_mix(const std::string& file) {
+  UserMix m;
+  m.file = file;
+  Section root = Section::load(file, nullptr);
+  m.name = root.text("user_mix");
+  m.table = root.text("table");
+  {
+    Section o = root.section("origin");
+    o.choice("how", {"measured"});
+    m.origin = fmt::format("measured by scripts/measure-loop.sh: {} {}, under {}", o.text("compiler"), o.text("flags"),
+                           o.text("emulator"));
+    if (!o.has("sizes") || !o.node()["sizes"].IsSequence())
+      o.fail(o.node()["sizes"], "sizes", "expected the list of iteration counts measured");
+    m.largest_error_pct = o.number("largest_error_pct", 0, 1e6);
+    o.has("clamped_at_zero");
+    o.finish();
+  }
+  for (const char* part : {"per_iteration", "per_call"}) {
+    Section classes = root.section(part);
+    models::ClassCounts& c = std::string(part) == "per_call" ? m.per_call : m.per_iteration;
+    for (size_t k = 0; k < models::kInsnClasses; ++k) c[k] = classes.number(std::string(models::kInsnClassNames[k]), 0, 1e9, 0.0);
+    classes.finish();
+  }
+  root.finish();
+  return m;
+}
+
 std::string mix_sources_hash(const std::string& source_root) {
   std::vector<fs::path> files;
   for (const char* dir : {"sw", "measure"})

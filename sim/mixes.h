@@ -13,6 +13,15 @@ namespace sim {
 
 models::MixTable load_mix_table(const std::string& file, const TreeSource* source = nullptr);
 
+// A loop of a user's own code, measured by scripts/measure-loop.sh for one table's
+// target (its compiler and flags): the instructions of a call and of each iteration.
+struct UserMix {
+  std::string file, name, table, origin;
+  models::ClassCounts per_iteration{}, per_call{};
+  double largest_error_pct = 0;
+};
+UserMix load_user_mix(const std::string& file);
+
 // XXH3 of sw/'s sources and the measurement's own (measure/mix_*), in path order: what a
 // measured table records, so that a test can say when sw/ moved on without it.
 std::string mix_sources_hash(const std::string& source_root);

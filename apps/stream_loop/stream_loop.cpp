@@ -15,6 +15,7 @@
 //     options: {}                 # the kernel's input generator's options
 //     work: {cycles: 49152, source: "..."}     # the PS's work before each offload: CPU cycles
 //     # work: {loop: seg.grid.point, times: 4096}   # or a loop of the platform's mix table
+//     # work: {measured: my_loop.yaml, times: 4096} # or your own code's (scripts/measure-loop.sh)
 //     consume: {cycles: 0, source: "..."}      # its work on each result
 //     overlap: false              # double buffering
 //   attach:
@@ -23,6 +24,8 @@
 //     xillybus_chunk_bytes: 4096
 //     xillybus_tlast: on_close    # or never: the frame's end then comes from the kernel alone
 //   axis_fifo: {...}              # the FIFO core's options, with axis_fifo (PG080)
+#include <optional>
+
 #include <fmt/format.h>
 #include <systemc>
 
@@ -33,34 +36,62 @@
 #include "sim/attachment.h"
 #include "sim/files.h"
 #include "sim/kernels.h"
+#include "sim/mixes.h"
 
 namespace sim {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// The PS's work around an offload: cycles given (assumed, with their source), or
-// iterations of a loop whose mix the platform's table measured.
+// The PS's work around an offload: cycles given (assumed, with their source), iterations
+// of a loop whose mix the platform's table measured, or iterations of a loop of your own
+// code measured for the platform's table (scripts/measure-loop.sh).
 struct Work {
   uint64_t cycles = 0;
   std::string loop;  // a mix-table key, or empty
+  std::optional<UserMix> measured;
   uint64_t times = 0;
   std::string source;
 
   uint64_t picoseconds(const models::CpuCost& cost, double clock_hz) const {
+    if (measured)
+      return uint64_t(cost.cycles_of(measured->per_call, measured->per_iteration, double(times)) * 1e12 / clock_hz + 0.5);
     if (loop.empty()) return uint64_t(double(cycles) * 1e12 / clock_hz + 0.5);
     sw::LoopCounts c;
     for (size_t l = 0; l < sw::kLoops; ++l)
       if (sw::kLoopKeys[l] == loop) c.add(sw::Loop(l), times);
     return cost.picoseconds(c);
   }
+  std::string describe() const {
+    if (measured) return fmt::format("{} iterations of {} (measured: {})", times, measured->name, measured->file);
+    if (!loop.empty()) return fmt::format("{} iterations of the measured loop {}", times, loop);
+    return fmt::format("{} cycles, {}", cycles, source);
+  }
 };
 
-Work load_work(Section& parent, const std::string& key) {
+Work load_work(Section& parent, const std::string& key, const Platform& platform) {
   Work w;
   if (!parent.has(key)) return w;
   Section s = parent.section(key);
-  if (s.has("loop")) {
+  if (s.has("measured")) {
+    std::string file = s.text("measured");
+    if (!fs::path(file).is_absolute()) file = (fs::path(parent.file()).parent_path() / file).string();
+    if (const std::string why = input_file_problem(file); !why.empty())
+      s.fail(s.node()["measured"], "measured", fmt::format("no measured loop {} ({})", file, why));
+    w.measured = load_user_mix(file);
+    // Measured for another core's build, its instructions would be charged at the wrong
+    // core's cycles.
+    if (w.measured->table != platform.cpu.mixes.name)
+      s.fail(s.node()["measured"], "measured",
+             fmt::format("measured for {}, but {}'s CPU charges {}: measure it for that table "
+                         "(scripts/measure-loop.sh {} ...)",
+                         w.measured->table, platform.name, platform.cpu.mixes.name, platform.cpu.mixes.name));
+    for (size_t k = 0; k < models::kInsnClasses; ++k)
+      if ((w.measured->per_call[k] > 0 || w.measured->per_iteration[k] > 0) && platform.cpu.cycles[k] <= 0)
+        s.fail(s.node()["measured"], "measured",
+               fmt::format("its {} instructions have no cycles on {}'s CPU", models::kInsnClassNames[k], platform.name));
+    w.times = uint64_t(s.integer("times", 0, int64_t(1) << 40));
+  } else if (s.has("loop")) {
     std::vector<std::string> loops(sw::kLoopKeys.begin(), sw::kLoopKeys.end());
     w.loop = s.choice("loop", loops);
     w.times = uint64_t(s.integer("times", 0, int64_t(1) << 40));
@@ -108,8 +139,8 @@ StreamLoop load_stream_loop(const std::string& file, const TreeSource* source) {
     e.words = uint64_t(l.integer("words", 8, 1 << 24));
     e.seed = uint64_t(l.integer("seed", 0, INT64_MAX, 1));
     e.options = kernel_options(l, d);
-    e.work = load_work(l, "work");
-    e.consume = load_work(l, "consume");
+    e.work = load_work(l, "work", e.platform);
+    e.consume = load_work(l, "consume", e.platform);
     e.overlap = l.boolean("overlap", false);
     l.finish();
   }
@@ -219,7 +250,8 @@ json run_stream_loop(const StreamLoop& e, const RunOptions& o) {
          {"loop", {{"kernel", e.kernel}, {"integration", e.attach.integration}, {"binding", e.attach.binding},
                    {"iterations", e.iterations}, {"overlap", e.overlap}, {"beats_in", (in_bytes * 8 + e.in_bits - 1) / e.in_bits},
                    {"bytes_in", in_bytes}, {"bytes_out", out_bytes},
-                   {"work_cycles_source", e.work.loop.empty() ? e.work.source : "measured loop " + e.work.loop}}},
+                   {"work_cycles_source", e.work.measured ? e.work.describe()
+                                                        : e.work.loop.empty() ? e.work.source : "measured loop " + e.work.loop}}},
          {"figures", {{"total_us", us(total)}, {"first_iteration_us", us(first)},
                       {"iteration_us", us(total) / double(e.iterations)}, {"work_us", us(work_ps * e.iterations)},
                       {"consume_us", us(consume_ps * e.iterations)}, {"cpu_busy_us", us(a.cpu_busy_ps())},
@@ -236,8 +268,7 @@ std::string stream_loop_report(const StreamLoop& e, const json& s) {
                                e.attach.integration, e.platform.name);
   md += fmt::format("Each iteration: the PS's work ({}), {} bytes to the kernel and {} back, then the PS's work on the "
                     "result. {}.\n\n| figure | us |\n|---|---:|\n",
-                    e.work.loop.empty() ? fmt::format("{} cycles, {}", e.work.cycles, e.work.source)
-                                        : fmt::format("{} iterations of the measured loop {}", e.work.times, e.work.loop),
+                    e.work.describe(),
                     s["loop"]["bytes_in"].get<uint64_t>(), s["loop"]["bytes_out"].get<uint64_t>(),
                     e.overlap ? "Double buffered: the next iteration's work runs while the data is in flight"
                               : "Serial: nothing overlaps");
