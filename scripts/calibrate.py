@@ -38,6 +38,12 @@ work = None
 
 def copy_of(path):
     return os.path.join(work, path)
+def refuse(message):
+    """Bad input: one line, exit 2, as cosim's own."""
+    print(message, file=sys.stderr)
+    sys.exit(2)
+
+
 def folders():
     named = [a for a in sys.argv[1:] if a != "--check"]
     if not named:
@@ -47,10 +53,10 @@ def folders():
     for d in named:
         rel = os.path.relpath(os.path.abspath(os.path.join(invoked_from, d)), root)
         if rel.startswith(".."):
-            sys.exit(f"calibrate: {d}: outside this repository; the refit runs on a copy of the tree, so put the "
-                     "folder inside it (examples/NAME)")
+            refuse(f"calibrate: {d}: outside this repository; the refit runs on a copy of the tree, so put the "
+                   "folder inside it (examples/NAME)")
         if not os.path.exists(os.path.join(rel, "reproduction.yaml")):
-            sys.exit(f"calibrate: {d}: no reproduction.yaml")
+            refuse(f"calibrate: {d}: no reproduction.yaml")
         out.append(rel)
     return out
 
@@ -146,8 +152,8 @@ def refit():
             continue
         for _, _, fid, _ in mine:
             if fid not in sources:
-                sys.exit(f"calibrate: {folder}: {fid} is calibrated but no run reports it (its reproduction.yaml's "
-                         "figures)")
+                refuse(f"calibrate: {folder}: {fid} is calibrated but no run reports it (its reproduction.yaml's "
+                       "figures)")
         paper = folder
         target = published
         values = {c[2]: c[3] for c in mine}

@@ -2,11 +2,14 @@
 //   cosim run CONFIG --out DIR [--trace FILE.fst]
 //   cosim reproduce FOLDER --out DIR
 //   cosim sweep FILE --out DIR [-j N | --backend slurm ...]
+//   cosim calibrate [--check] [FOLDER...]
 // Exit status: 0 success, 2 bad input, 3 simulation fault, 1 anything else.
 #include <stdlib.h>
 #include <algorithm>
 #include <charconv>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <unistd.h>
 
@@ -123,6 +126,13 @@ int sc_main(int argc, char** argv) {
   auto* krn = app.add_subcommand("kernels", "list the declared kernels (kernels/*/kernel.yaml): variants, ports, resources");
   krn->add_flag("--resource-builds", list_resource_builds,
                 "print VARIANT FAMILY for every build whose resources its descriptor says are committed");
+  std::vector<std::string> calibrate_folders;
+  bool calibrate_check = false;
+  auto* cal = app.add_subcommand("calibrate",
+                                 "refit the platform parameters declared calibrated: to a reproduction folder's figures");
+  cal->add_option("folder", calibrate_folders,
+                  "reproduction folders inside this repository (default: every examples/*/ with a reproduction.yaml)");
+  cal->add_flag("--check", calibrate_check, "only say which figures are off their fit (exit 1 if any)");
   std::string score_trajectory, score_relations;
   auto* scr = app.add_subcommand("score", "score a trajectory (TUM, a run's trajectory.tum) against reference relations "
                                           "(Kuemmerle et al. 2009: t1 t2 x y z roll pitch yaw a line)");
@@ -145,6 +155,21 @@ int sc_main(int argc, char** argv) {
     if (*swp && slurm_task.empty()) sim::check_sweep_dir(out);
     if (*chk && !check_opts.junit_path.empty()) sim::make_file_dir("--junit", check_opts.junit_path);
     if (*chk) return sim::check(check_opts);
+    if (*cal) {
+      // The refit is scripts/calibrate.py (Newton steps over runs of this binary on a copy
+      // of the tree); this is its front door, so that it runs with the cosim it refits.
+      std::vector<std::string> args = {"python3", std::string(COSIM_SOURCE_DIR) + "/scripts/calibrate.py"};
+      if (calibrate_check) args.push_back("--check");
+      for (const auto& f : calibrate_folders) args.push_back(std::filesystem::absolute(f).string());
+      std::vector<char*> argv_c;
+      for (auto& a : args) argv_c.push_back(a.data());
+      argv_c.push_back(nullptr);
+      char self[4096];
+      const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+      if (n > 0 && !::getenv("CALIBRATE_COSIM")) ::setenv("CALIBRATE_COSIM", std::string(self, size_t(n)).c_str(), 1);
+      ::execvp("python3", argv_c.data());
+      throw std::runtime_error(std::string("cannot run python3: ") + std::strerror(errno));
+    }
     if (*krn) {
       if (list_resource_builds)
         for (const auto& [variant, family] : sim::committed_resource_builds()) fmt::print("{} {}\n", variant, family);

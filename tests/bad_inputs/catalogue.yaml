@@ -244,3 +244,7 @@
   args: [reproduce, nosuch, --out, out]
   exit: 2
   message: 'nosuch'
+- name: calibrate_folder_outside_the_repository
+  args: [calibrate, --check, /]
+  exit: 2
+  message: 'calibrate: /: outside this repository; the refit runs on a copy of the tree'
