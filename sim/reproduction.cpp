@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "sim/files.h"
+#include "sim/plots.h"
 #include "sim/provenance.h"
 #include "sim/resources.h"
 #include "sim/workers.h"
@@ -313,6 +314,7 @@ std::string Reproduction::figures_table() {
 void Reproduction::write(const std::string& out, const RunOptions& o) {
   options_ = o;
   StagedDir d(out);
+  out_ = d.path().string();
   for (auto& run : runs_) {
     const fs::path run_dir = d.path() / run.name;
     fs::create_directories(run_dir);
@@ -365,6 +367,43 @@ std::string run_name(Section& s, const Reproduction& r) {
 const RegisterReproductionSection figures{
     {"figures", "the published figures beside the simulated ones, each marked calibrated or predicted",
      [](Section&, const Reproduction&) -> SectionWriter { return [](Reproduction& r) { return r.figures_table(); }; }}};
+
+// figures_chart.png: each figure's error as a bar, the 15 % band shaded, so that a reader
+// sees at a glance what fits and what was fitted. Errors past 100 % end at the axis and
+// carry their value.
+const RegisterReproductionSection chart{
+    {"chart", "figures_chart.png: each figure's error, the 15 % band shaded, calibrated and derived ones marked",
+     [](Section&, const Reproduction&) -> SectionWriter {
+       return [](Reproduction& r) {
+         if (r.figures.empty()) return std::string();
+         std::string dat = "# row id error_pct(clipped to +-100) label colour(0xRRGGBB)\n";
+         size_t row = 0;
+         for (const auto& f : r.figures) {
+           const double err = f["error_pct"].get<double>();
+           const bool calibrated = f["basis"] == "calibrated", derived = f["derived"].get<bool>();
+           const int colour = calibrated ? 0x999999 : derived ? 0xa6c8e8 : 0x1f77b4;
+           dat += fmt::format("{} {} {:.3f} \"{:+.1f} %{}\" {}\n", row++, f["id"].get<std::string>(),
+                              std::clamp(err, -100.0, 100.0), err, calibrated ? ", calibrated" : "", colour);
+         }
+         write_file_atomic(fs::path(r.out_dir()) / "figures_chart.dat", dat);
+         const std::string gp = fmt::format(
+             "set terminal pngcairo noenhanced size 900,{} font 'sans,10'\nset output 'figures_chart.png.tmp'\n"
+             "set title 'simulated against published: error of each figure'\nset xrange [-100:100]\n"
+             "set yrange [{}:-0.7]\nset xlabel 'error (%), clipped at 100'\nset grid xtics\nset xtics 25\nset bmargin 7\n"
+             "set object 1 rect from -15,graph 0 to 15,graph 1 fc rgb '#e3f1e3' fs solid 1.0 noborder behind\n"
+             "set style fill solid 0.9 noborder\nset key at screen 0.5,0.03 center bottom horizontal maxrows 2\n"
+             "plot 'figures_chart.dat' using ($3/2):1:(abs($3)/2):(0.35):5:ytic(2) with boxxyerror lc rgb variable "
+             "notitle, '' using ($3 >= 0 ? $3 + 12 : $3 - 12):1:4 with labels notitle, "
+             "NaN with boxes lc rgb '#1f77b4' title 'predicted', NaN with boxes lc rgb '#a6c8e8' title "
+             "'derived (from the others)', NaN with boxes lc rgb '#999999' title 'calibrated (fitted to it)', "
+             "NaN with boxes lc rgb '#e3f1e3' title 'within 15 %'\n",
+             120 + 26 * r.figures.size(), double(r.figures.size()) - 0.3);
+         run_gnuplot(r.out_dir(), "figures_chart", gp);
+         return std::string("\n![Each figure's error, simulated against published; the shaded band is 15 % either side; "
+                            "grey bars are calibrated (fitted to that figure), light ones derived from the others]"
+                            "(figures_chart.png)\n");
+       };
+     }}};
 
 const RegisterReproductionSection text{
     {"text", "markdown of the reproduction's own, as written", [](Section& p, const Reproduction&) -> SectionWriter {

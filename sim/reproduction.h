@@ -89,6 +89,8 @@ class Reproduction {
   // variant of that run): null when the figure is not reported by a run, or not in it.
   std::optional<double> figure_in(const std::string& id, const nlohmann::json& summary) const;
   const RunOptions& options() const { return options_; }
+  // Where the sections may write files beside REPRODUCTION.md (while write() runs).
+  const std::string& out_dir() const { return out_; }
 
   // What sections computed, by section name (a figure `NAME:/pointer` reads it).
   nlohmann::json values = nlohmann::json::object();
@@ -104,7 +106,7 @@ class Reproduction {
   std::string figures_table();
 
  private:
-  std::string dir_, file_, published_file_, title_, intro_;
+  std::string dir_, file_, published_file_, title_, intro_, out_;
   std::vector<Published> published_;
   std::vector<ReproductionRun> runs_;
   std::map<std::string, FigureSource> sources_;

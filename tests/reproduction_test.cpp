@@ -68,7 +68,7 @@ class Folder : public ::testing::Test {
   static std::string good() {
     return "title: My board\npublished: board.yaml\nruns:\n  loop: loop.yaml\nfigures:\n"
            "  board.a_ms: loop:/figures/a\n  board.b_ms: loop:/figures/b\n  board.total_ms: loop:/figures/total\n"
-           "sections:\n  - figures\n  - calibrated_parameters\n  - text: Measured on our bench.\n";
+           "sections:\n  - figures\n  - chart\n  - calibrated_parameters\n  - text: Measured on our bench.\n";
   }
   fs::path dir_, platform_;
 };
@@ -117,7 +117,7 @@ TEST_F(Folder, EveryMistakeIsRefusedAtItsPositionBeforeAnyRun) {
        R"(reproduction\.yaml:6:15: figures\.board\.a_ms: 'lop' is no run and no section of this reproduction \(did you mean 'loop'\?\))"},
       {"loop:/figures/a", "loop:figures/a", R"(reproduction\.yaml:6:15: figures\.board\.a_ms: expected FROM:/json/pointer)"},
       {"  - calibrated_parameters\n", "  - calibrated_parameter\n",
-       R"(reproduction\.yaml:11:5: sections: no section 'calibrated_parameter' \(did you mean 'calibrated_parameters'\?\))"},
+       R"(reproduction\.yaml:12:5: sections: no section 'calibrated_parameter' \(did you mean 'calibrated_parameters'\?\))"},
       {"  - figures\n", "  - figures: {colour: red}\n", R"(sections\.figures\.colour: unknown key)"},
       {"  loop: loop.yaml\n", "  loop: lop.yaml\n", R"(reproduction\.yaml:4:9: runs\.loop: no experiment file .*lop\.yaml)"},
       {"published: board.yaml\n", "published: bored.yaml\n", R"(reproduction\.yaml:2:12: published: no published figures at)"},
@@ -177,6 +177,8 @@ TEST_F(Folder, ReproduceRunsTheFolderIntoFiguresJsonAndItsReport) {
   EXPECT_NE(md.find("Measured on our bench."), std::string::npos) << md;
   EXPECT_NE(md.find("fitted to `board.a_ms`"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(out / "loop" / "report.md"));
+  EXPECT_GT(fs::file_size(out / "figures_chart.png"), 1000u);
+  EXPECT_NE(md.find("](figures_chart.png)"), std::string::npos) << md;
 
   fs::remove_all(out);
   write(good());

@@ -28,6 +28,7 @@ figures:
 sections:
   - resources: {run: cabanes2019, family: xc7}
   - figures
+  - chart
   - model_selection: {run: cabanes2019}
   - calibrated_parameters
   - provenance:

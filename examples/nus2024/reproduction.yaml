@@ -24,6 +24,7 @@ figures:
   p2.kria.sw.total_s: nus2024:/figures/kria.sw.total_s
 sections:
   - figures
+  - chart
   - slam_full_size: {run: nus2024}
   - figure9: {run: nus2024}
   - desktop_builds: {run: nus2024, figure: p2.desktop.sw.total_s}
