@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(cosim LANGUAGES CXX)
+project(cosim VERSION 0.1.0 LANGUAGES CXX)
 
 # Debian's libsystemc is built for C++17 (sc_api_version_2_3_4_cxx201703L).
 set(CMAKE_CXX_STANDARD 17)
@@ -140,6 +140,17 @@ add_library(cosim_apps OBJECT ${APP_SOURCES})
 target_link_libraries(cosim_apps PRIVATE cosim_sim_objects)
 add_executable(cosim sim/main.cpp)
 target_link_libraries(cosim PRIVATE cosim_apps cosim_sim)
+# `cosim --version`: the version, and the git revision from a file beside the binary that
+# every build refreshes (cmake/revision.cmake). Not compiled in: a moved HEAD rebuilds
+# nothing, and the binary's bytes, which sweep caches are keyed on, stay the same.
+add_custom_target(cosim_revision ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/revision
+          -P ${CMAKE_SOURCE_DIR}/cmake/revision.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/revision
+  COMMENT "git revision for cosim --version")
+add_dependencies(cosim cosim_revision)
+target_compile_definitions(cosim PRIVATE COSIM_VERSION="${PROJECT_VERSION}"
+                           COSIM_REVISION_FILE="${CMAKE_BINARY_DIR}/revision")
 
 # --- tests -----------------------------------------------------------------------------
 enable_testing()

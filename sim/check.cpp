@@ -36,26 +36,34 @@ std::string xml_escape(const std::string& s) {
   return r;
 }
 
+std::vector<Entry> load_entries(const std::string& list) {
+  const fs::path dir = fs::path(list).parent_path();
+  std::vector<Entry> entries;
+  Section root = Section::load(list, nullptr);
+  const YAML::Node n = YAML::LoadFile(list)["baselines"];
+  Section b = root.section("baselines", "the runs held to their committed values, each under its name");
+  b.names("BASELINE");
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    Section e = b.section(it->first.Scalar(), "a baseline: its config and tolerance; its values are NAME.json beside this file");
+    const fs::path cfg = dir / e.text("config", {}, "its experiment config, beside baselines.yaml");
+    if (!fs::exists(cfg)) e.fail(YAML::Node(), "config", fmt::format("no config {}", cfg.string()));
+    entries.push_back({it->first.Scalar(), cfg.string(),
+                       e.number("time_tolerance", 0, 1, {}, "how far a modelled time may move, relative (0.01: 1 %)")});
+    e.finish();
+  }
+  b.finish();
+  root.finish();
+  return entries;
+}
+
 }  // namespace
+
+size_t load_baselines(const std::string& list) { return load_entries(list).size(); }
 
 int check(const CheckOptions& o) {
   const fs::path dir = o.baselines_dir;
   const std::string list = (dir / "baselines.yaml").string();
-  std::vector<Entry> entries;
-  {
-    Section root = Section::load(list, nullptr);
-    const YAML::Node n = YAML::LoadFile(list)["baselines"];
-    Section b = root.section("baselines");
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      Section e = b.section(it->first.Scalar());
-      const fs::path cfg = dir / e.text("config");
-      if (!fs::exists(cfg)) e.fail(YAML::Node(), "config", fmt::format("no config {}", cfg.string()));
-      entries.push_back({it->first.Scalar(), cfg.string(), e.number("time_tolerance", 0, 1)});
-      e.finish();
-    }
-    b.finish();
-    root.finish();
-  }
+  const std::vector<Entry> entries = load_entries(list);
   struct Row {
     std::string baseline, metric, was, now, status;
   };

@@ -4,6 +4,7 @@
 // tolerance. A table shows what changed; --update rewrites the baselines, so a change
 // shows in the diff; --junit writes the comparison as JUnit XML for CI systems.
 #pragma once
+#include <cstddef>
 #include <string>
 
 namespace sim {
@@ -16,5 +17,8 @@ struct CheckOptions {
 
 // Returns the process exit status: 0 all equal, 1 a difference.
 int check(const CheckOptions& o);
+// Reads the list of baselines (baselines.yaml) and checks it as check() does, running
+// nothing; returns how many it names. For the configuration reference.
+size_t load_baselines(const std::string& list);
 
 }  // namespace sim

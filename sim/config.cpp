@@ -43,7 +43,44 @@ std::string closest(const std::string& word, const std::set<std::string>& candid
 
 Section::Section(std::shared_ptr<const std::string> file, YAML::Node node, std::string path,
                  std::vector<Param>* params)
-    : file_(std::move(file)), node_(node), path_(std::move(path)), params_(params) {}
+    : file_(std::move(file)), node_(node), path_(std::move(path)), params_(params), pattern_(path_) {}
+
+namespace {
+std::vector<KeyDeclaration>* declarations = nullptr;
+// What is recorded already: a sweep loads its base once a point, the same keys each time.
+std::set<std::string> declared;
+// Inside a parameter's own mapping {value, source, ...}: its keys are the parameter's.
+int in_parameter = 0;
+
+template <typename T>
+std::string shown(const std::optional<T>& v) {
+  if (!v) return "";
+  if constexpr (std::is_same_v<T, bool>) return *v ? "true" : "false";
+  else if constexpr (std::is_same_v<T, std::string>) return v->empty() ? "\"\"" : *v;
+  else return fmt::format("{}", *v);
+}
+}  // namespace
+
+void record_declarations(std::vector<KeyDeclaration>* to) {
+  declarations = to;
+  declared.clear();
+}
+
+std::string Section::pattern(const std::string& key) const {
+  const std::string name = placeholder_.empty() ? key : "<" + placeholder_ + ">";
+  return pattern_.empty() ? name : pattern_ + "." + name;
+}
+
+void Section::declare(const std::string& key, const char* type, std::string range, std::string fallback,
+                      bool required, const char* meaning) const {
+  if (!declarations || in_parameter) return;
+  const std::string k = pattern(key);
+  if (!declared.insert(fmt::format("{}\n{}\n{}\n{}\n{}\n{}\n{}", *file_, k, type, range, fallback, required,
+                                   meaning ? meaning : "")).second)
+    return;
+  declarations->push_back({*file_, pattern(key), type, std::move(range), std::move(fallback), required,
+                           meaning ? meaning : ""});
+}
 
 std::string input_file_problem(const std::string& path) {
   std::error_code ec;
@@ -143,7 +180,9 @@ void Section::refuse(const YAML::Node& at, const std::string& key, const std::st
 
 bool Section::has(const std::string& key) const {
   asked_.insert(key);
-  return node_[key].IsDefined() && !node_[key].IsNull();
+  const bool present = node_[key].IsDefined() && !node_[key].IsNull();
+  declare(key, "", "", present ? "" : "absent", false, nullptr);  // absent: the key is optional
+  return present;
 }
 
 YAML::Node Section::get(const std::string& key, bool required) {
@@ -166,7 +205,9 @@ YAML::Node Section::get(const std::string& key, bool required) {
   return n;
 }
 
-double Section::number(const std::string& key, double lo, double hi, std::optional<double> def) {
+double Section::number(const std::string& key, double lo, double hi, std::optional<double> def,
+                       const char* meaning) {
+  declare(key, "number", fmt::format("[{}, {}]", lo, hi), shown(def), !def, meaning);
   YAML::Node n = get(key, !def);
   if (!n.IsDefined() || n.IsNull()) return *def;
   double v;
@@ -176,7 +217,9 @@ double Section::number(const std::string& key, double lo, double hi, std::option
   return v;
 }
 
-int64_t Section::integer(const std::string& key, int64_t lo, int64_t hi, std::optional<int64_t> def) {
+int64_t Section::integer(const std::string& key, int64_t lo, int64_t hi, std::optional<int64_t> def,
+                         const char* meaning) {
+  declare(key, "integer", fmt::format("[{}, {}]", lo, hi), shown(def), !def, meaning);
   YAML::Node n = get(key, !def);
   if (!n.IsDefined() || n.IsNull()) return *def;
   int64_t v;
@@ -186,7 +229,8 @@ int64_t Section::integer(const std::string& key, int64_t lo, int64_t hi, std::op
   return v;
 }
 
-bool Section::boolean(const std::string& key, std::optional<bool> def) {
+bool Section::boolean(const std::string& key, std::optional<bool> def, const char* meaning) {
+  declare(key, "boolean", "", shown(def), !def, meaning);
   YAML::Node n = get(key, !def);
   if (!n.IsDefined() || n.IsNull()) return *def;
   bool v;
@@ -195,7 +239,12 @@ bool Section::boolean(const std::string& key, std::optional<bool> def) {
   return v;
 }
 
-std::string Section::text(const std::string& key, std::optional<std::string> def) {
+std::string Section::text(const std::string& key, std::optional<std::string> def, const char* meaning) {
+  declare(key, "text", "", shown(def), !def, meaning);
+  return text_value(key, def);
+}
+
+std::string Section::text_value(const std::string& key, const std::optional<std::string>& def) {
   YAML::Node n = get(key, !def);
   if (!n.IsDefined() || n.IsNull()) return *def;
   if (!n.IsScalar()) fail(n, key, "expected text");
@@ -203,8 +252,9 @@ std::string Section::text(const std::string& key, std::optional<std::string> def
 }
 
 std::string Section::choice(const std::string& key, const std::vector<std::string>& choices,
-                            std::optional<std::string> def) {
-  const std::string v = text(key, def);
+                            std::optional<std::string> def, const char* meaning) {
+  declare(key, "choice", fmt::format("{}", fmt::join(choices, " | ")), shown(def), !def, meaning);
+  const std::string v = text_value(key, def);
   if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
     std::string list;
     for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
@@ -215,7 +265,12 @@ std::string Section::choice(const std::string& key, const std::vector<std::strin
   return v;
 }
 
-Param Section::param(const std::string& key, double lo, double hi) {
+Param Section::param(const std::string& key, double lo, double hi, const char* meaning) {
+  declare(key, "parameter", fmt::format("[{}, {}]", lo, hi), "", true, meaning);
+  struct Inside {  // the parameter's own keys are not declared apart from it
+    Inside() { ++in_parameter; }
+    ~Inside() { --in_parameter; }
+  } inside;
   YAML::Node n = get(key, true);
   Param p;
   p.key = dotted(key);
@@ -237,8 +292,17 @@ Param Section::param(const std::string& key, double lo, double hi) {
   return p;
 }
 
-Param Section::integer_param(const std::string& key, int64_t lo, int64_t hi) {
-  const Param p = param(key, double(lo), double(hi));
+Param Section::integer_param(const std::string& key, int64_t lo, int64_t hi, const char* meaning) {
+  declare(key, "integer parameter", fmt::format("[{}, {}]", lo, hi), "", true, meaning);
+  ++in_parameter;  // declared here, not again as a parameter
+  Param p;
+  try {
+    p = param(key, double(lo), double(hi));
+  } catch (...) {
+    --in_parameter;
+    throw;
+  }
+  --in_parameter;
   if (p.value != std::floor(p.value)) {
     const YAML::Node v = node_[key]["value"];
     fail(v, key + ".value", fmt::format("{} is not a whole number", v.Scalar()));
@@ -246,10 +310,13 @@ Param Section::integer_param(const std::string& key, int64_t lo, int64_t hi) {
   return p;
 }
 
-Section Section::section(const std::string& key) {
+Section Section::section(const std::string& key, const char* meaning) {
+  declare(key, "mapping", "", "", true, meaning);
   YAML::Node n = get(key, true);
   if (!n.IsMap()) fail(n, key, "expected a mapping of keys");
-  return Section(file_, n, dotted(key), params_);
+  Section s(file_, n, dotted(key), params_);
+  s.pattern_ = pattern(key);
+  return s;
 }
 
 void Section::finish() const {

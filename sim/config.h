@@ -69,24 +69,54 @@ struct Param {
   std::string where;       // file:line:column of its value, for errors found later
 };
 
+// What a reader declares about a key as it reads it. The configuration reference
+// (cosim config-reference, docs/config-reference.md) is made of these, collected while the
+// shipped configs load, so that it says what the code checks and not what someone wrote.
+struct KeyDeclaration {
+  std::string file;      // the config file it was read from
+  std::string key;       // dotted; a name the file chooses is <NAME> (Section::names)
+  std::string type;      // number, integer, boolean, text, choice, parameter, integer parameter,
+                         // mapping; "" for a key only asked about (Section::has)
+  std::string range;     // "[lo, hi]", or the choices "a | b"
+  std::string fallback;  // the default, "" when none
+  bool required = false;
+  std::string meaning;   // the reader's one line, "" when it gave none
+};
+// While `to` is set (nullptr stops), every Section accessor appends its declaration to it.
+// Not thread-safe: for the one command that collects them.
+void record_declarations(std::vector<KeyDeclaration>* to);
+
 class Section {
  public:
   Section(std::shared_ptr<const std::string> file, YAML::Node node, std::string path,
           std::vector<Param>* params);
   static Section load(const std::string& file, std::vector<Param>* params, const TreeSource* source = nullptr);
 
-  double number(const std::string& key, double lo, double hi, std::optional<double> def = {});
-  int64_t integer(const std::string& key, int64_t lo, int64_t hi, std::optional<int64_t> def = {});
-  bool boolean(const std::string& key, std::optional<bool> def = {});
-  std::string text(const std::string& key, std::optional<std::string> def = {});
+  // Each accessor's last argument is the key's meaning in one line, for the reference.
+  double number(const std::string& key, double lo, double hi, std::optional<double> def = {},
+                const char* meaning = nullptr);
+  int64_t integer(const std::string& key, int64_t lo, int64_t hi, std::optional<int64_t> def = {},
+                  const char* meaning = nullptr);
+  bool boolean(const std::string& key, std::optional<bool> def = {}, const char* meaning = nullptr);
+  std::string text(const std::string& key, std::optional<std::string> def = {}, const char* meaning = nullptr);
   std::string choice(const std::string& key, const std::vector<std::string>& choices,
-                     std::optional<std::string> def = {});
+                     std::optional<std::string> def = {}, const char* meaning = nullptr);
   // Always {value, source} or {value, calibrated: FIGURE_ID}: a bare number names no source.
-  Param param(const std::string& key, double lo, double hi);
+  Param param(const std::string& key, double lo, double hi, const char* meaning = nullptr);
   // A parameter counting whole things (bits, words, bytes): 32.5 is refused, not taken as 32.
-  Param integer_param(const std::string& key, int64_t lo, int64_t hi);
-  Section section(const std::string& key);
+  Param integer_param(const std::string& key, int64_t lo, int64_t hi, const char* meaning = nullptr);
+  Section section(const std::string& key, const char* meaning = nullptr);
+  // The keys of this mapping are names the file chooses (variants, figures, loops): the
+  // reference shows them as <placeholder>, and what is read under them below it.
+  Section& names(const std::string& placeholder) {
+    placeholder_ = placeholder;
+    return *this;
+  }
   bool has(const std::string& key) const;
+  // For a key its reader reads by hand (a list, say), or one no shipped config sets: what
+  // the typed accessors declare themselves, stated for the reference.
+  void declare(const std::string& key, const char* type, std::string range = "", std::string fallback = "",
+               bool required = false, const char* meaning = nullptr) const;
   // Errors on every key of this mapping that no reader asked for.
   void finish() const;
 
@@ -100,12 +130,17 @@ class Section {
  private:
   YAML::Node get(const std::string& key, bool required);
   std::string dotted(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  // The key as the reference shows it: a chosen name as its placeholder.
+  std::string pattern(const std::string& key) const;
+  std::string text_value(const std::string& key, const std::optional<std::string>& def);
 
   std::shared_ptr<const std::string> file_;
   YAML::Node node_;
   std::string path_;
   std::vector<Param>* params_;
   mutable std::set<std::string> asked_;
+  std::string pattern_;      // path_ with chosen names as <placeholder>
+  std::string placeholder_;  // set by names()
 };
 
 std::string closest(const std::string& word, const std::set<std::string>& candidates);

@@ -13,6 +13,8 @@ using json = nlohmann::json;
 
 std::vector<std::string> load_other_mixes(Section& s, const std::string& key, const std::string& experiment_file) {
   std::vector<std::string> out;
+  s.declare(key, "list of mix tables", "", "", false,
+            "the desktop's other builds, each a mix table (configs/mixes/NAME), reported beside the default");
   if (!s.has(key)) return out;
   const YAML::Node list = s.node()[key];
   if (!list.IsSequence()) s.fail(list, key, "expected a list of mix tables");

@@ -37,12 +37,17 @@ void simulate(double limit_s, const std::string& program_error) {
 
 models::AxisFifoIpParams load_axis_fifo(Section s, double stream_clock_hz) {
   models::AxisFifoIpParams p;
-  p.tx_depth_words = static_cast<uint32_t>(s.integer_param("tx_depth_words", 16, 1 << 20).value);
-  p.rx_depth_words = static_cast<uint32_t>(s.integer_param("rx_depth_words", 16, 1 << 20).value);
-  p.rx_cut_through = s.choice("receive", {"store_and_forward", "cut_through"}, "store_and_forward") == "cut_through";
-  if (p.rx_cut_through || s.has("rx_full_threshold_words")) {
-    p.rx_full_threshold_words = static_cast<uint32_t>(s.integer_param("rx_full_threshold_words", 1, p.rx_depth_words - 1).value);
-  }
+  p.tx_depth_words = static_cast<uint32_t>(s.integer_param("tx_depth_words", 16, 1 << 20, "the transmit FIFO's depth (PG080 C_TX_FIFO_DEPTH)").value);
+  p.rx_depth_words = static_cast<uint32_t>(s.integer_param("rx_depth_words", 16, 1 << 20, "the receive FIFO's depth (PG080 C_RX_FIFO_DEPTH)").value);
+  p.rx_cut_through = s.choice("receive", {"store_and_forward", "cut_through"}, "store_and_forward",
+                                 "a packet is readable once whole, or as it arrives (PG080 cut-through)") == "cut_through";
+  const char* threshold = "receive occupancy the cut-through driver waits for (PG080 C_RX_FIFO_PF_THRESHOLD)";
+  if (p.rx_cut_through || s.has("rx_full_threshold_words"))
+    p.rx_full_threshold_words =
+        static_cast<uint32_t>(s.integer_param("rx_full_threshold_words", 1, p.rx_depth_words - 1, threshold).value);
+  else  // for the reference: what it would be read as
+    s.declare("rx_full_threshold_words", "integer parameter", fmt::format("[1, {}]", p.rx_depth_words - 1), "", false,
+              threshold);
   p.stream_clock_hz = stream_clock_hz;
   s.finish();
   return p;
@@ -57,29 +62,29 @@ Platform load_platform(const std::string& file, const TreeSource* source) {
   Platform p;
   p.file = file;
   Section root = Section::load(file, &p.params, source);
-  p.name = root.text("name");
-  root.text("description", "");
+  p.name = root.text("name", {}, "the board's name, in reports");
+  root.text("description", "", "what the file models, for people");
   {
-    Section d = root.section("device");
-    p.device["part"] = d.text("part");
-    for (const char* k : {"lut", "lutram", "ff", "bram36", "dsp"}) p.device[k] = d.integer(k, 0, 10000000);
+    Section d = root.section("device", "the FPGA device: its part and what its PL holds");
+    p.device["part"] = d.text("part", {}, "the part number, e.g. xc7z020clg484-1");
+    for (const char* k : {"lut", "lutram", "ff", "bram36", "dsp"}) p.device[k] = d.integer(k, 0, 10000000, {}, "how many the PL holds (lut, lutram, ff, bram36, dsp): a sweep point that needs more is infeasible");
     d.finish();
   }
   {
-    Section pl = root.section("pl");
-    p.pl_clock_hz = pl.number("clock_mhz", 1, 1000) * 1e6;
+    Section pl = root.section("pl", "the programmable logic");
+    p.pl_clock_hz = pl.number("clock_mhz", 1, 1000, {}, "the kernels' clock") * 1e6;
     pl.finish();
   }
   {
-    Section ps = root.section("ps");
-    Section cpu = ps.section("cpu");
-    p.cpu.name = cpu.text("name");
-    p.cpu.cores = static_cast<int>(cpu.integer("cores", 1, 64));
-    p.cpu.clock_hz = cpu.param("clock_mhz", 1, 10000).value * 1e6;
+    Section ps = root.section("ps", "the processing system");
+    Section cpu = ps.section("cpu", "the CPU that runs sw/, and its cost model");
+    p.cpu.name = cpu.text("name", {}, "the core, e.g. Cortex-A9");
+    p.cpu.cores = static_cast<int>(cpu.integer("cores", 1, 64, {}, "cores the program's threads can run on"));
+    p.cpu.clock_hz = cpu.param("clock_mhz", 1, 10000, "the CPU clock").value * 1e6;
     {
       // Beside the platform file, else among the project's tables (a copy of a shipped
       // platform elsewhere keeps naming them).
-      const std::string mixes = cpu.text("mixes");
+      const std::string mixes = cpu.text("mixes", {}, "its mix table: a path beside this file, else a file of configs/mixes/");
       fs::path at = fs::path(file).parent_path() / mixes;
       if (!fs::exists(at) && fs::exists(fs::path(COSIM_SOURCE_DIR) / "configs/mixes" / fs::path(mixes).filename()))
         at = fs::path(COSIM_SOURCE_DIR) / "configs/mixes" / fs::path(mixes).filename();
@@ -91,76 +96,77 @@ Platform load_platform(const std::string& file, const TreeSource* source) {
       }
     }
     // Every class the table counts needs its cycles, with a source.
-    Section c = cpu.section("cycles");
+    Section c = cpu.section("cycles", "cycles an instruction of each class costs, each a parameter (every class the mix table counts)");
     for (size_t k = 0; k < models::kInsnClasses; ++k) {
       const std::string cls(models::kInsnClassNames[k]);
-      if (c.has(cls)) p.cpu.cycles[k] = c.param(cls, 0, 1000).value;
+      if (c.has(cls)) p.cpu.cycles[k] = c.param(cls, 0, 1000, "cycles an instruction of this class costs [cycles]").value;
       else if (models::counts_class(p.cpu.mixes, k))
         c.fail({}, cls, fmt::format("missing: the mix table {} counts {} instructions", p.cpu.mixes.name, cls));
     }
     c.finish();
-    p.cpu.cpi_scale = cpu.param("cpi_scale", 0.01, 100).value;
+    p.cpu.cpi_scale = cpu.param("cpi_scale", 0.01, 100, "cycles spent per summed operation latency: what the latencies leave out (usually calibrated)").value;
     cpu.finish();
-    Section ddr = ps.section("ddr");
-    ddr.text("type");
-    p.cpu.ddr_bytes_per_s = ddr.param("bandwidth_mb_s", 1, 1e6).value * 1e6;
+    Section ddr = ps.section("ddr", "the PS's memory");
+    ddr.text("type", {}, "e.g. DDR3-1066, for reports");
+    p.cpu.ddr_bytes_per_s = ddr.param("bandwidth_mb_s", 1, 1e6, "the CPU's copy bandwidth").value * 1e6;
     ddr.finish();
     ps.finish();
   }
   if (root.has("xillybus")) {
-    Section x = root.section("xillybus");
+    Section x = root.section("xillybus", "the Xillybus core and driver, if the board has them");
     p.has_xillybus = true;
     // Any width the framework's streams have (8 to 1024 bits); the data sheet's are fewer.
-    p.xillybus.stream_width_bits = static_cast<int>(x.integer_param("stream_width_bits", 8, 1024).value);
+    p.xillybus.stream_width_bits = static_cast<int>(x.integer_param("stream_width_bits", 8, 1024, "a stream's width: 8, 16 or 32 on Zynq's revision A cores").value);
     if (p.xillybus.stream_width_bits != 8 && p.xillybus.stream_width_bits != 16 && p.xillybus.stream_width_bits != 32)
       x.refuse(YAML::Node(), "stream_width_bits",
              fmt::format("{} bits: Xillybus's revision A cores (Zynq's) take 8-, 16- or 32-bit streams", p.xillybus.stream_width_bits));
-    p.xillybus.bandwidth_bytes_per_s = x.param("bandwidth_mb_s", 0.001, 1e5).value * 1e6;
-    p.xillybus.call_latency_s = x.param("call_latency_us", 0, 1e6).value * 1e-6;
-    p.xillybus.copy_bytes_per_s = x.param("copy_mb_s", 0.001, 1e5).value * 1e6;
-    p.xillybus.pl_fifo_words = static_cast<size_t>(x.integer("pl_fifo_words", 2, 1 << 20));
-    p.xillybus.dma_buffer_bytes = static_cast<size_t>(x.integer("dma_buffer_bytes", 4, 1 << 30));
-    p.xillybus.buffer_bytes = static_cast<size_t>(x.integer_param("buffer_bytes", 4, int64_t(p.xillybus.dma_buffer_bytes)).value);
-    p.xillybus.register_write_s = x.param("register_write_ns", 0, 1e6).value * 1e-9;
-    p.xillybus.interrupt_s = x.param("interrupt_us", 0, 1e6).value * 1e-6;
-    p.xillybus.wakeup_s = x.param("wakeup_us", 0, 1e6).value * 1e-6;
-    p.xillybus.rx_timeout_s = x.param("rx_timeout_ms", 0, 1e6).value * 1e-3;
+    p.xillybus.bandwidth_bytes_per_s = x.param("bandwidth_mb_s", 0.001, 1e5, "the core's DMA bandwidth").value * 1e6;
+    p.xillybus.call_latency_s = x.param("call_latency_us", 0, 1e6, "a write() or read() call's fixed cost").value * 1e-6;
+    p.xillybus.copy_bytes_per_s = x.param("copy_mb_s", 0.001, 1e5, "the driver's copy between user and DMA buffers").value * 1e6;
+    p.xillybus.pl_fifo_words = static_cast<size_t>(x.integer("pl_fifo_words", 2, 1 << 20, {}, "the PL-side FIFO between core and kernel"));
+    p.xillybus.dma_buffer_bytes = static_cast<size_t>(x.integer("dma_buffer_bytes", 4, 1 << 30, {}, "the host's DMA buffers a stream"));
+    p.xillybus.buffer_bytes = static_cast<size_t>(x.integer_param("buffer_bytes", 4, int64_t(p.xillybus.dma_buffer_bytes),
+                                                                          "one DMA buffer's size").value);
+    p.xillybus.register_write_s = x.param("register_write_ns", 0, 1e6, "a register write of the driver").value * 1e-9;
+    p.xillybus.interrupt_s = x.param("interrupt_us", 0, 1e6, "an interrupt's handling").value * 1e-6;
+    p.xillybus.wakeup_s = x.param("wakeup_us", 0, 1e6, "waking a thread blocked in read() or write()").value * 1e-6;
+    p.xillybus.rx_timeout_s = x.param("rx_timeout_ms", 0, 1e6, "a read still waiting after this returns what it has (XILLY_RX_TIMEOUT)").value * 1e-3;
     x.finish();
   }
   if (root.has("axi_dma")) {
-    Section d = root.section("axi_dma");
+    Section d = root.section("axi_dma", "the AXI DMA core (PG021, direct register mode), if the board has one");
     p.has_axi_dma = true;
-    p.axi_dma.length_bits = static_cast<int>(d.integer_param("length_bits", 8, 26).value);
-    p.axi_dma.stream_width_bits = static_cast<int>(d.integer_param("stream_width_bits", 8, 1024).value);
+    p.axi_dma.length_bits = static_cast<int>(d.integer_param("length_bits", 8, 26, "width of the length register: a transfer is at most 2^bits - 1 bytes").value);
+    p.axi_dma.stream_width_bits = static_cast<int>(d.integer_param("stream_width_bits", 8, 1024, "the stream's data width: a power of two, 8 to 1024").value);
     if (p.axi_dma.stream_width_bits & (p.axi_dma.stream_width_bits - 1))
       d.refuse(YAML::Node(), "stream_width_bits",
              fmt::format("{} bits: PG021's Stream Data Width is 8, 16, 32, 64, 128, 256, 512 or 1024", p.axi_dma.stream_width_bits));
-    p.axi_dma.stream_clock_hz = d.param("stream_clock_mhz", 1, 1000).value * 1e6;
-    p.axi_dma.memory_bytes_per_s = d.param("memory_mb_s", 1, 1e6).value * 1e6;
-    if (d.has("coherent_memory_mb_s")) p.coherent_memory_bytes_per_s = d.param("coherent_memory_mb_s", 1, 1e6).value * 1e6;
-    p.axi_dma.setup_s = d.param("setup_us", 0, 1e6).value * 1e-6;
+    p.axi_dma.stream_clock_hz = d.param("stream_clock_mhz", 1, 1000, "the stream's clock").value * 1e6;
+    p.axi_dma.memory_bytes_per_s = d.param("memory_mb_s", 1, 1e6, "the memory port's bandwidth (HP0)").value * 1e6;
+    if (d.has("coherent_memory_mb_s")) p.coherent_memory_bytes_per_s = d.param("coherent_memory_mb_s", 1, 1e6, "the coherent port's bandwidth (ACP, HPC): axi_dma_acp needs it").value * 1e6;
+    p.axi_dma.setup_s = d.param("setup_us", 0, 1e6, "programming a transfer, besides its register writes").value * 1e-6;
     d.finish();
   }
   if (root.has("wifi")) {
-    Section w = root.section("wifi");
+    Section w = root.section("wifi", "the Wi-Fi link, if the board has one (the ESP32)");
     p.has_wifi = true;
-    p.wifi_bytes_per_s = w.param("throughput_mbit_s", 0.001, 1e5).value * 1e6 / 8;
-    p.wifi_request_s = w.param("request_latency_ms", 0, 1e6).value * 1e-3;
+    p.wifi_bytes_per_s = w.param("throughput_mbit_s", 0.001, 1e5, "its throughput").value * 1e6 / 8;
+    p.wifi_request_s = w.param("request_latency_ms", 0, 1e6, "an HTTP request's round trip besides its bytes").value * 1e-3;
     w.finish();
   }
-  p.memory_kb = root.number("memory_kb", 0, 1e9, 0);
-  p.power_mw = root.number("power_mw", 0, 1e7, 0);
+  p.memory_kb = root.number("memory_kb", 0, 1e9, 0, "the board's memory, for reports (0: not stated)");
+  p.power_mw = root.number("power_mw", 0, 1e7, 0, "the board's power, for a sweep's energy (0: not stated)");
   if (root.has("cost")) {
-    Section c = root.section("cost");
-    p.cost = c.number("value", 0, 1e9);
-    p.currency = c.text("currency");
+    Section c = root.section("cost", "the board's price, for reports");
+    p.cost = c.number("value", 0, 1e9, {}, "the price");
+    p.currency = c.text("currency", {}, "its currency, e.g. USD");
     c.finish();
   }
   if (root.has("ps_mmio")) {
-    Section m = root.section("ps_mmio");
-    p.ps_mmio.register_access_s = m.param("register_access_ns", 0, 1e6).value * 1e-9;
-    p.ps_mmio.cache_line_bytes = static_cast<size_t>(m.integer("cache_line_bytes", 16, 512));
-    p.ps_mmio.cache_op_per_line_s = m.param("cache_op_per_line_ns", 0, 1e6).value * 1e-9;
+    Section m = root.section("ps_mmio", "the PS's register port and cache maintenance, for the FIFO and DMA drivers");
+    p.ps_mmio.register_access_s = m.param("register_access_ns", 0, 1e6, "one uncached register read or write").value * 1e-9;
+    p.ps_mmio.cache_line_bytes = static_cast<size_t>(m.integer("cache_line_bytes", 16, 512, {}, "the data cache's line"));
+    p.ps_mmio.cache_op_per_line_s = m.param("cache_op_per_line_ns", 0, 1e6, "flushing or invalidating one line").value * 1e-9;
     m.finish();
   }
   root.finish();
@@ -178,7 +184,7 @@ Platform load_platform(const std::string& file, const TreeSource* source) {
 }
 
 std::string platform_file(Section& root) {
-  const std::string plat = root.text("platform");
+  const std::string plat = root.text("platform", {}, "the platform file, relative to this one");
   const fs::path at = fs::path(plat).is_absolute() ? fs::path(plat) : fs::path(root.file()).parent_path() / plat;
   if (const std::string why = input_file_problem(at.string()); !why.empty())
     root.fail(YAML::Node(), "platform", fmt::format("no platform file {} ({})", at.string(), why));
@@ -189,60 +195,60 @@ Experiment load_experiment(const std::string& file, const TreeSource* source) {
   Experiment e;
   e.file = file;
   Section root = Section::load(file, &e.params, source);
-  root.choice("kind", {"segmentation"});
-  e.name = root.text("experiment");
-  root.text("description", "");
+  root.choice("kind", {"segmentation"}, {}, "the application that runs it (sim/application.h)");
+  e.name = root.text("experiment", {}, "the experiment's name, in reports");
+  root.text("description", "", "what it is for, for people");
   const fs::path plat_path = platform_file(root);
   const fs::path base = fs::path(file).parent_path();
   {
-    Section w = root.section("workload");
-    e.cloud = w.text("cloud", "synthetic");
+    Section w = root.section("workload", "the point cloud");
+    e.cloud = w.text("cloud", "synthetic", "synthetic (the street scene), or a KITTI .bin or x,y,z text file beside this one");
     if (e.cloud != "synthetic" && !fs::path(e.cloud).is_absolute()) e.cloud = (base / e.cloud).string();
-    e.scene.points = static_cast<uint64_t>(w.integer("points", 1, 100000000, 205300));
-    e.scene.seed = static_cast<uint64_t>(w.integer("seed", 0, INT64_MAX, 1));
-    e.scene.object_fraction = static_cast<float>(w.number("object_fraction", 0, 1, sw::SceneParams{}.object_fraction));
-    e.scene.pedestrians = static_cast<int>(w.integer("pedestrians", 0, 1000, 4));
-    e.scene.cars = static_cast<int>(w.integer("cars", 0, 1000, 4));
-    e.scene.poles = static_cast<int>(w.integer("poles", 0, 1000, 6));
-    e.scene.walls = static_cast<int>(w.integer("walls", 0, 1000, 3));
+    e.scene.points = static_cast<uint64_t>(w.integer("points", 1, 100000000, 205300, "the synthetic cloud's points"));
+    e.scene.seed = static_cast<uint64_t>(w.integer("seed", 0, INT64_MAX, 1, "the synthetic scene's random seed"));
+    e.scene.object_fraction = static_cast<float>(w.number("object_fraction", 0, 1, sw::SceneParams{}.object_fraction, "the share of the synthetic points on objects rather than the ground"));
+    e.scene.pedestrians = static_cast<int>(w.integer("pedestrians", 0, 1000, 4, "pedestrians in the synthetic scene"));
+    e.scene.cars = static_cast<int>(w.integer("cars", 0, 1000, 4, "cars in the synthetic scene"));
+    e.scene.poles = static_cast<int>(w.integer("poles", 0, 1000, 6, "poles in the synthetic scene"));
+    e.scene.walls = static_cast<int>(w.integer("walls", 0, 1000, 3, "walls in the synthetic scene"));
     w.finish();
   }
   {
-    Section s = root.section("segmentation");
-    e.seg.threshold = static_cast<float>(s.number("threshold_m", 0, 100));
-    e.seg.width = static_cast<float>(s.number("width_m", 0.01, 10000));
-    e.seg.height = static_cast<float>(s.number("height_m", 0.01, 10000));
-    e.seg.grid_w = static_cast<int32_t>(s.integer("grid_width", 1, hls::kMaxGridSide));
-    e.seg.grid_h = static_cast<int32_t>(s.integer("grid_height", 1, hls::kMaxGridSide));
-    e.seg.box_w = static_cast<float>(s.number("box_width_m", 0.001, 10000));
-    e.seg.box_h = static_cast<float>(s.number("box_height_m", 0.001, 10000));
-    e.seg.step = static_cast<float>(s.number("step_width_m", 0.001, 10000));
+    Section s = root.section("segmentation", "the segmentation's parameters (Table I)");
+    e.seg.threshold = static_cast<float>(s.number("threshold_m", 0, 100, {}, "a cell is active when a point in it is higher than this"));
+    e.seg.width = static_cast<float>(s.number("width_m", 0.01, 10000, {}, "the grid's extent across"));
+    e.seg.height = static_cast<float>(s.number("height_m", 0.01, 10000, {}, "the grid's extent along"));
+    e.seg.grid_w = static_cast<int32_t>(s.integer("grid_width", 1, hls::kMaxGridSide, {}, "cells across (the kernels' BRAM holds 128)"));
+    e.seg.grid_h = static_cast<int32_t>(s.integer("grid_height", 1, hls::kMaxGridSide, {}, "cells along (the kernels' BRAM holds 128)"));
+    e.seg.box_w = static_cast<float>(s.number("box_width_m", 0.001, 10000, {}, "a slicing box's width"));
+    e.seg.box_h = static_cast<float>(s.number("box_height_m", 0.001, 10000, {}, "a slicing box's height"));
+    e.seg.step = static_cast<float>(s.number("step_width_m", 0.001, 10000, {}, "the step between boxes, at most a box"));
     if (e.seg.step > std::min(e.seg.box_w, e.seg.box_h))
       s.fail(YAML::Node(), "step_width_m", "must not exceed the box width and height (0 < step <= box)");
-    e.box_slicing_input = s.choice("box_slicing_input", {"kept", "all"}, "kept");
+    e.box_slicing_input = s.choice("box_slicing_input", {"kept", "all"}, "kept", "box slicing reads the points segmentation kept, or all of them");
     s.finish();
   }
   {
-    Section sw = root.section("software");
-    e.tasks = static_cast<int>(sw.integer("tasks", 1, 64, 2));
+    Section sw = root.section("software", "the ARM program");
+    e.tasks = static_cast<int>(sw.integer("tasks", 1, 64, 2, "threads the software-only run uses"));
     sw.finish();
   }
   {
-    Section m = root.section("mapping");
-    e.map_segmentation = m.choice("segmentation", {"hw", "sw"}, "hw");
-    e.map_box_slicing = m.choice("box_slicing", {"hw", "sw"}, "hw");
+    Section m = root.section("mapping", "which stages run on the FPGA (hw) or the CPU (sw)");
+    e.map_segmentation = m.choice("segmentation", {"hw", "sw"}, "hw", "occupancy grid and point filtering on the FPGA or the CPU");
+    e.map_box_slicing = m.choice("box_slicing", {"hw", "sw"}, "hw", "box slicing on the FPGA or the CPU");
     m.finish();
   }
   {
-    Section k = root.section("kernels");
-    const double clock_ns = k.number("clock_period_ns", 1, 100, 10);
+    Section k = root.section("kernels", "the kernels' build");
+    const double clock_ns = k.number("clock_period_ns", 1, 100, 10, "the HLS target period; must match the platform's PL clock");
     // The paper's directives pipeline nothing; the others pipeline the kernels they name.
-    const std::string pipeline = k.choice("pipeline", {"off", "og", "pf", "bs", "og+pf", "og+pf+bs"}, "off");
+    const std::string pipeline = k.choice("pipeline", {"off", "og", "pf", "bs", "og+pf", "og+pf+bs"}, "off", "which kernels are built with their loops pipelined (PIPELINE=1)");
     e.og_pipelined = pipeline.find("og") != std::string::npos;
     e.pf_pipelined = pipeline.find("pf") != std::string::npos;
     e.bs_pipelined = pipeline.find("bs") != std::string::npos;
     // float32 (the paper's) or Q16.16 for the occupancy grid and point filtering.
-    e.fixed16 = k.choice("datatype", {"float32", "fixed16"}, "float32") == "fixed16";
+    e.fixed16 = k.choice("datatype", {"float32", "fixed16"}, "float32", "float32 (the paper's) or Q16.16 fixed point for og and pf") == "fixed16";
     if (e.fixed16 && (e.og_pipelined || e.pf_pipelined))
       k.fail(YAML::Node(), "pipeline", "the pipelined kernels are built for float32 only");
     k.finish();
@@ -255,17 +261,21 @@ Experiment load_experiment(const std::string& file, const TreeSource* source) {
                             e.platform.pl_clock_hz / 1e6));
   }
   {
-    Section i = root.section("integration");
-    e.integration = i.choice("kind", {"xillybus"}, "xillybus");
-    e.chunk_bytes = static_cast<size_t>(i.integer("chunk_bytes", 12, 1 << 26, 4096));
-    e.program = i.choice("program", {"two_threads", "write_then_read", "alternate"}, "two_threads");
-    e.og_to_pf_depth = static_cast<size_t>(i.integer("og_to_pf_fifo_depth", 2, 1 << 20, 1024));
+    Section i = root.section("integration", "how the program talks to the kernels");
+    e.integration = i.choice("kind", {"xillybus"}, "xillybus", "the attachment: Xillybus, the paper's");
+    e.chunk_bytes = static_cast<size_t>(i.integer("chunk_bytes", 12, 1 << 26, 4096, "bytes a write() or read() call"));
+    e.program = i.choice("program", {"two_threads", "write_then_read", "alternate"}, "two_threads", "the Xillybus program: a writer and a reader thread, all writes then reads, or alternating");
+    e.og_to_pf_depth = static_cast<size_t>(i.integer("og_to_pf_fifo_depth", 2, 1 << 20, 1024, "the PL FIFO between occupancy grid and point filtering"));
     i.finish();
   }
-  if (root.has("simulation")) {
-    Section s = root.section("simulation");
-    e.quantum_cycles = static_cast<uint64_t>(s.integer("quantum_cycles", 1, 1000000, 1000));
-    e.time_limit_s = s.number("time_limit_s", 0.001, 1e6, 100);
+  {
+    // Absent, its keys' defaults, read from an empty mapping (so the reference lists them).
+    root.declare("simulation", "mapping", "", "", false, "the simulation's own settings");
+    Section s = root.has("simulation") ? root.section("simulation", "the simulation's own settings")
+                                       : Section(std::make_shared<const std::string>(file),
+                                                 YAML::Node(YAML::NodeType::Map), "simulation", nullptr);
+    e.quantum_cycles = static_cast<uint64_t>(s.integer("quantum_cycles", 1, 1000000, 1000, "PL cycles a kernel runs before SystemC time is synchronised [cycles]"));
+    e.time_limit_s = s.number("time_limit_s", 0.001, 1e6, 100, "simulated time after which the run is a fault (exit 3)");
     s.finish();
   }
   root.finish();

@@ -85,13 +85,16 @@ KernelDescriptor single_input_kernel(Section& s, const std::string& key, const s
 
 std::map<std::string, int64_t> kernel_options(Section& s, const KernelDescriptor& d) {
   std::map<std::string, int64_t> out;
+  s.declare("options", "mapping", "", "", false,
+            "the kernel's run-time options (its descriptor's `options`: name, range, default)");
   if (s.has("options")) {
     // The kernel's own options in the range its descriptor declares (a grid of 0 or 129
     // once ran for ever). Another kernel's are let be, for a study sweeping the kernel
     // over one base; a key no descriptor declares is refused, with the closest declared.
     Section opts = s.section("options");
+    opts.names("OPTION");
     for (const KernelOption& k : d.options)
-      if (opts.has(k.name)) out[k.name] = opts.integer(k.name, k.min, k.max);
+      if (opts.has(k.name)) out[k.name] = opts.integer(k.name, k.min, k.max, {}, "an option of the kernel, in the range its descriptor declares");
     std::set<std::string> seen;
     for (const auto& entry : models::registered_kernels())
       if (seen.insert(entry.descriptor).second)

@@ -1,13 +1,15 @@
 // cosim: co-simulation of FPGA-accelerated perception systems.
-//   cosim run CONFIG --out DIR [--trace FILE.fst]
+//   cosim run CONFIG --out DIR [--set KEY=VALUE ...] [--trace FILE.fst]
 //   cosim reproduce --out DIR [--paper cabanes2019]
 //   cosim sweep FILE --out DIR [-j N | --backend slurm ...]
-// Exit status: 0 success, 2 bad input, 3 simulation fault, 1 anything else.
+//   cosim config-reference [--out docs/config-reference.md]
+// Exit status: 0 success, 2 bad input, 3 simulation fault, 1 anything else (kExitCodes).
 #include <stdlib.h>
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 
 #include <systemc>
@@ -17,6 +19,7 @@
 
 #include "sim/application.h"
 #include "sim/check.h"
+#include "sim/config_reference.h"
 #include "sim/edge.h"
 #include "sim/lidar_server.h"
 #include "sim/experiment.h"
@@ -28,6 +31,33 @@
 #include "sim/workers.h"
 #include "sw/accelerated.h"
 
+namespace {
+
+// Every subcommand's help ends with these and an example: what a script calling cosim
+// needs to tell its outcomes apart.
+constexpr const char* kExitCodes =
+    "Exit status:\n"
+    "  0      success\n"
+    "  1      any other failure (a sweep: some of its points failed)\n"
+    "  2      bad input: a config, data file or option (one line on stderr)\n"
+    "  3      simulation fault: a deadlock, a kernel that hangs, a run over its simulated time limit\n"
+    "  128+N  stopped by signal N";
+
+std::string footer(const std::string& example) { return std::string("\n") + kExitCodes + "\n\nExample:\n  " + example; }
+
+// The version, and the git revision the binary was built from. The revision is a file
+// beside the binary (CMakeLists.txt's cosim_revision target, rewritten only when it
+// changes), not compiled in: a moved HEAD then rebuilds nothing, and an unchanged build
+// keeps its bytes, which sweeps' caches are keyed on (sim/hash.h build_hash).
+std::string version_text() {
+  std::ifstream f(COSIM_REVISION_FILE);
+  std::string revision;
+  std::getline(f, revision);
+  return fmt::format("cosim {}\ngit revision {}", COSIM_VERSION, revision.empty() ? "unknown" : revision);
+}
+
+}  // namespace
+
 int sc_main(int argc, char** argv) {
   // stderr carries cosim's own diagnostics only: no SystemC banner, no note that the
   // simulation was stopped (the CPU thread always ends it with sc_stop).
@@ -35,46 +65,66 @@ int sc_main(int argc, char** argv) {
   CLI::App app{"cosim: cycle-approximate HW/SW co-simulation of FPGA accelerators (Verilated RTL "
                "kernels in SystemC models of the Zynq PS, Xillybus and AXI4-Stream)"};
   app.require_subcommand(1);
+  // Each option shows its default, taken from the variable it fills.
+  app.option_defaults()->always_capture_default();
+  app.set_version_flag("--version", version_text(), "print the version and the git revision it was built from");
+  app.footer(footer("cosim run configs/experiments/cabanes2019.yaml --out out/run1\n\n"
+                    "cosim SUBCOMMAND --help shows a subcommand's options and their defaults."));
   std::string config, out, trace, paper = "cabanes2019";
+  std::vector<std::string> sets;
   auto* run = app.add_subcommand("run", "run one experiment config");
   run->add_option("config", config, "experiment YAML (configs/experiments/)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", out, "output directory (summary.json, report.md, host.json)")->required();
+  run->add_option("--set", sets,
+                  "override a key of the config: KEY=VALUE, KEY dotted as in the file (workload.points=20000; "
+                  "platform.KEY for the platform's), checked as the file is (repeatable; "
+                  "docs/config-reference.md lists the keys)")
+      ->allow_extra_args(false)
+      ->default_str("");  // a list, empty unless given: no "[]" in the help
   run->add_option("--trace", trace,
                   "write the Verilated kernels' waves (FST, first 2M cycles) to FILE.KERNEL.fst (a SLAM run: "
                   "its co-simulated EDT offload)");
   uint64_t max_grid_cells = sim::RunLimits{}.max_grid_cells;
   run->add_option("--max-grid-cells", max_grid_cells,
-                  "a SLAM run is refused when its grids could exceed this many cells (default 4194304)")
+                  "a SLAM run is refused when its grids could exceed this many cells")
       ->check(CLI::PositiveNumber);
+  run->footer(footer("cosim run configs/experiments/cabanes2019.yaml --out out/run2 --set workload.points=20000 "
+                     "--set platform.pl.clock_mhz=150"));
   auto* rep = app.add_subcommand("reproduce", "reproduce a paper's published figures");
   rep->add_option("--out", out, "output directory (figures.json, REPRODUCTION.md)")->required();
   rep->add_option("--paper", paper, "cabanes2019 (ZedBoard segmentation) or nus2024 (SLAM on the KV260)");
+  rep->footer(footer("cosim reproduce --paper nus2024 --out out/nus2024"));
   sim::LidarServerOptions lidar;
   auto* srv = app.add_subcommand("lidar-server", "serve LIDAR scans over HTTP, as the NUS document's simulator does");
-  srv->add_option("--port", lidar.port, "TCP port (default 8080; 0 picks a free one)")->check(CLI::Range(0, 65535));
-  srv->add_option("--bind", lidar.bind, "address to listen on (default 127.0.0.1)");
+  srv->add_option("--port", lidar.port, "TCP port (0 picks a free one)")->check(CLI::Range(0, 65535));
+  srv->add_option("--bind", lidar.bind, "address to listen on");
   srv->add_option("--dataset", lidar.dataset, "CSV (a scan a row) or CARMEN .log; default: the synthetic museum");
-  srv->add_option("--pace", lidar.pace_hz, "serve scan k no sooner than k / RATE s after start (the sensor's 10 Hz)")
+  srv->add_option("--pace", lidar.pace_hz,
+                  "serve scan k no sooner than k / RATE s after start (10 for the sensor's 10 Hz; 0: as fast as asked)")
       ->check(CLI::Range(0.0, 1e6));
+  srv->footer(footer("cosim lidar-server --port 8080 --pace 10"));
   sim::EdgeServerOptions edge_opts;
   auto* edge_srv = app.add_subcommand("edge-server", "run the SLAM for scans POSTed to /scan?param=N, answer the pose");
-  edge_srv->add_option("--port", edge_opts.port, "TCP port (default 8081; 0 picks a free one)")->check(CLI::Range(0, 65535));
-  edge_srv->add_option("--bind", edge_opts.bind, "address to listen on (default 127.0.0.1)");
+  edge_srv->add_option("--port", edge_opts.port, "TCP port (0 picks a free one)")->check(CLI::Range(0, 65535));
+  edge_srv->add_option("--bind", edge_opts.bind, "address to listen on");
   edge_srv->add_option("--dataset", edge_opts.dataset,
                        "the LIDAR server's data set: the SLAM's sensor model is its geometry (default: the synthetic "
                        "museum's 1079 beams)");
+  edge_srv->footer(footer("cosim edge-server --port 8081"));
   sim::Esp32ClientOptions esp;
   auto* esp_cli = app.add_subcommand("esp32-client", "the ESP32's loop: scans from the LIDAR server to the edge, poses back");
   esp_cli->add_option("--lidar", esp.lidar, "LIDAR server URL");
   esp_cli->add_option("--edge", esp.edge, "edge server URL");
-  esp_cli->add_option("--first", esp.first, "first scan number (default 1)")->check(CLI::Range(1, 1 << 30));
-  esp_cli->add_option("--scans", esp.scans, "how many scans (default 1000)")->check(CLI::Range(1, 1 << 30));
+  esp_cli->add_option("--first", esp.first, "first scan number")->check(CLI::Range(1, 1 << 30));
+  esp_cli->add_option("--scans", esp.scans, "how many scans")->check(CLI::Range(1, 1 << 30));
+  esp_cli->footer(footer("cosim esp32-client --lidar http://127.0.0.1:8080 --edge http://127.0.0.1:8081 --scans 100"));
   sim::CheckOptions check_opts;
   check_opts.baselines_dir = std::string(COSIM_SOURCE_DIR) + "/results/baselines";
   auto* chk = app.add_subcommand("check", "regress kernel cycles (exact) and modelled times against results/baselines/");
   chk->add_flag("--update", check_opts.update, "rewrite the baselines with this build's values");
   chk->add_option("--baselines", check_opts.baselines_dir, "directory with baselines.yaml");
   chk->add_option("--junit", check_opts.junit_path, "also write the comparison as JUnit XML");
+  chk->footer(footer("cosim check --junit out/check.xml"));
   std::string sweep_file;
   sim::SweepOptions sweep_opts;
   sweep_opts.resources.rtl_dir = std::string(COSIM_SOURCE_DIR) + "/rtl";
@@ -85,9 +135,9 @@ int sc_main(int argc, char** argv) {
                   "output directory (points.csv, points.jsonl, summary.md, plots/, cache/); with --backend slurm, on a "
                   "filesystem every node sees")
       ->required();
-  swp->add_option("-j,--jobs", sweep_opts.jobs, "points run at once, each in its own process (default 1)")
+  swp->add_option("-j,--jobs", sweep_opts.jobs, "points run at once, each in its own process")
       ->check(CLI::Range(1, 256));
-  swp->add_option("--resources", sweep_opts.resources.cache_dir, "synthesis results (default results/resources)");
+  swp->add_option("--resources", sweep_opts.resources.cache_dir, "synthesis results");
   swp->add_option("--backend", sweep_opts.backend,
                   "local (processes on this machine, -j at a time) or slurm (one sbatch job array; --out must be on "
                   "a filesystem every node sees)")
@@ -104,27 +154,38 @@ int sc_main(int argc, char** argv) {
                    : "expected HH:MM:SS, got " + t;
       });
   swp->add_option("--slurm-arg", sweep_opts.slurm.extra, "slurm: one more sbatch option, e.g. --slurm-arg=--mem=4G (repeatable)")
-      ->allow_extra_args(false);
+      ->allow_extra_args(false)
+      ->default_str("");
   bool no_wait = false;
   swp->add_flag("--no-wait", no_wait, "slurm: submit and return; run the same command again to collect");
   std::string slurm_task;
   swp->add_option("--slurm-task", slurm_task, "(in a Slurm array task) run this manifest's point")->group("");
+  swp->footer(footer("cosim sweep configs/sweeps/pl_clock.yaml --out out/pl_clock -j2"));
   std::string synth_module, synth_family = "xc7";
   std::vector<std::string> synth_params;
   auto* syn = app.add_subcommand("synth", "a kernel's LUT/FF/BRAM/DSP from yosys synth_xilinx (cached in results/resources)");
   syn->add_option("module", synth_module, "a declared kernel variant (cosim kernels), or a top module rtl/MODULE.sv")->required();
   syn->add_option("--family", synth_family, "xc7 (Zynq-7000) or xcup (Zynq UltraScale+, K26)")
       ->check(CLI::IsMember({"xc7", "xcup"}));
-  syn->add_option("--param", synth_params, "PARAM=VALUE, e.g. UNROLL=8 (repeatable)");
+  syn->add_option("--param", synth_params, "PARAM=VALUE, e.g. UNROLL=8 (repeatable)")->default_str("");
+  syn->footer(footer("cosim synth edt_kernel --family xcup --param UNROLL=8"));
   bool list_resource_builds = false;
   auto* krn = app.add_subcommand("kernels", "list the declared kernels (kernels/*/kernel.yaml): variants, ports, resources");
   krn->add_flag("--resource-builds", list_resource_builds,
                 "print VARIANT FAMILY for every build whose resources its descriptor says are committed");
+  krn->footer(footer("cosim kernels"));
   std::string score_trajectory, score_relations;
   auto* scr = app.add_subcommand("score", "score a trajectory (TUM, a run's trajectory.tum) against reference relations "
                                           "(Kuemmerle et al. 2009: t1 t2 x y z roll pitch yaw a line)");
   scr->add_option("trajectory", score_trajectory, "TUM file: t x y z qx qy qz qw a line")->required();
   scr->add_option("relations", score_relations, "relations file")->required();
+  scr->footer(footer("cosim score out/run/trajectory.tum intel.relations"));
+  std::string reference_out;
+  auto* ref = app.add_subcommand("config-reference",
+                                 "write the configuration reference (every key of every schema) from the loaders' "
+                                 "declarations, reading the shipped configs; runs no simulation");
+  ref->add_option("--out", reference_out, "the Markdown file to write (empty: standard output)");
+  ref->footer(footer("cosim config-reference --out docs/config-reference.md"));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -142,6 +203,13 @@ int sc_main(int argc, char** argv) {
     if (*swp && slurm_task.empty()) sim::check_sweep_dir(out);
     if (*chk && !check_opts.junit_path.empty()) sim::make_file_dir("--junit", check_opts.junit_path);
     if (*chk) return sim::check(check_opts);
+    if (*ref) {
+      const std::string page = sim::config_reference(COSIM_SOURCE_DIR);
+      if (reference_out.empty()) fmt::print("{}", page);
+      else if (!(std::ofstream(reference_out) << page))
+        throw sw::InputError(fmt::format("--out {}: cannot write", reference_out));
+      return 0;
+    }
     if (*krn) {
       if (list_resource_builds)
         for (const auto& [variant, family] : sim::committed_resource_builds()) fmt::print("{} {}\n", variant, family);
@@ -193,7 +261,7 @@ int sc_main(int argc, char** argv) {
     if (*edge_srv) return sim::run_edge_server(edge_opts);
     if (*esp_cli) return sim::run_esp32_client(esp);
     if (*run) {
-      const auto app = sim::load_application(config);
+      const auto app = sim::load_with_overrides(config, sets);
       app->check_limits({max_grid_cells});
       app->write_run(out, opts);
     } else {

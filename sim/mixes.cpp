@@ -15,17 +15,17 @@ namespace fs = std::filesystem;
 models::MixTable load_mix_table(const std::string& file, const TreeSource* source) {
   models::MixTable t;
   Section root = Section::load(file, nullptr, source);
-  t.name = root.text("mixes");
+  t.name = root.text("mixes", {}, "the table's name");
   {
-    Section o = root.section("origin");
-    const std::string how = o.choice("how", {"measured", "by hand"});
+    Section o = root.section("origin", "how the table was made");
+    const std::string how = o.choice("how", {"measured", "by hand"}, {}, "measured from the compiled code under QEMU, or written by hand");
     if (how == "measured") {
-      t.origin = fmt::format("measured: {} under {}, {} {}", o.text("target"), o.text("emulator"), o.text("compiler"),
-                             o.text("flags"));
-      o.text("sources_xxh3");
-      o.text("tool");
+      t.origin = fmt::format("measured: {} under {}, {} {}", o.text("target", {}, "the measured target (when measured)"), o.text("emulator", {}, "the emulator that counted (when measured)"), o.text("compiler", {}, "the compiler (when measured)"),
+                             o.text("flags", {}, "its flags (when measured)"));
+      o.text("sources_xxh3", {}, "an XXH3 hash of sw/ and measure/mix_*: a test fails when sw/ changed since");
+      o.text("tool", {}, "the tool that measured it");
     } else {
-      t.origin = "written by hand: " + o.text("why");
+      t.origin = "written by hand: " + o.text("why", {}, "why it is written by hand (when by hand)");
     }
     o.finish();
   }
@@ -33,33 +33,35 @@ models::MixTable load_mix_table(const std::string& file, const TreeSource* sourc
   for (size_t l = 0; l < sw::kLoops; ++l) index[std::string(sw::kLoopKeys[l])] = l;
   std::set<std::string> keys;
   for (const auto& [k, v] : index) keys.insert(k);
-  Section loops = root.section("loops");
+  Section loops = root.section("loops", "each loop of sw/ (sw::kLoopKeys) with its instructions");
+  loops.names("LOOP");
   for (const auto& kv : loops.node()) {
     const std::string key = kv.first.as<std::string>();
     const auto it = index.find(key);
     if (it == index.end()) loops.fail(kv.first, key, fmt::format("not a loop of sw/ (closest: {})", closest(key, keys)));
-    Section body = loops.section(key);
+    Section body = loops.section(key, "a loop of sw/ (sw::kLoopKeys)");
     models::ClassCounts& c = t.per_iteration[it->second];
-    Section classes = body.section("per_iteration");
+    Section classes = body.section("per_iteration", "instructions one iteration executes, by class");
     for (size_t k = 0; k < models::kInsnClasses; ++k) {
       const std::string cls(models::kInsnClassNames[k]);
-      c[k] = classes.number(cls, 0, 1e9, 0.0);
+      c[k] = classes.number(cls, 0, 1e9, 0.0, "instructions of this class an iteration executes");
     }
     classes.finish();
     if (body.has("calls")) {
-      Section calls = body.section("calls");
+      Section calls = body.section("calls", "library functions called an iteration");
+      calls.names("CALLEE");
       for (const auto& callee : calls.node()) {
         const std::string name = callee.first.as<std::string>();
-        t.calls[it->second][name] = calls.number(name, 0, 1e9);
+        t.calls[it->second][name] = calls.number(name, 0, 1e9, {}, "calls an iteration");
       }
       calls.finish();
     }
     if (body.has("fit")) {
-      Section fit = body.section("fit");
-      fit.integer("workloads", 1, 1000);
-      fit.number("max_error_pct", 0, 1e6);
-      fit.number("uncharged_per_region", -1e12, 1e12, 0.0);
-      fit.boolean("folded", false);
+      Section fit = body.section("fit", "how well the per-iteration counts fit the measured workloads");
+      fit.integer("workloads", 1, 1000, {}, "workloads measured");
+      fit.number("max_error_pct", 0, 1e6, {}, "the fit's largest error");
+      fit.number("uncharged_per_region", -1e12, 1e12, 0.0, "instructions a region executes outside its loop's count");
+      fit.boolean("folded", false, "counted into its caller's loop");
       fit.finish();
     }
     body.finish();

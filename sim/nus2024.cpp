@@ -37,14 +37,14 @@ SlamExperiment load_slam_experiment(const std::string& file, const TreeSource* s
   e.file = file;
   std::vector<Param> none;
   Section root = Section::load(file, &none, source);
-  e.name = root.text("experiment");
-  root.choice("kind", {"slam"});
-  root.text("description", "");
+  e.name = root.text("experiment", {}, "the experiment's name, in reports");
+  root.choice("kind", {"slam"}, {}, "the application that runs it (sim/application.h)");
+  root.text("description", "", "what it is for, for people");
   const fs::path base = fs::path(file).parent_path();
   {
-    Section p = root.section("platforms");
+    Section p = root.section("platforms", "the three platforms the document runs on, each a file relative to this one");
     auto path_of = [&](const std::string& key) {
-      const fs::path f = base / p.text(key);
+      const fs::path f = base / p.text(key, {}, "its platform file, relative to this one");
       if (const std::string why = input_file_problem(f.string()); !why.empty())
         p.fail(YAML::Node(), key, fmt::format("no platform file {} ({})", f.string(), why));
       return f.string();
@@ -58,33 +58,38 @@ SlamExperiment load_slam_experiment(const std::string& file, const TreeSource* s
     if (!e.kria.has_axi_dma) root.fail(YAML::Node(), "platforms.kria", "the KV260 platform needs an axi_dma section");
   }
   {
-    Section w = root.section("workload");
-    e.data = w.text("scans", "synthetic");
+    Section w = root.section("workload", "the scans");
+    e.data = w.text("scans", "synthetic", "synthetic (the museum), or a CSV (a scan a row) or a CARMEN .log");
     if (e.data != "synthetic" && !fs::path(e.data).is_absolute()) e.data = (base / e.data).string();
-    e.museum.scans = static_cast<int>(w.integer("count", 1, 1000000, 1000));
-    e.museum.seed = static_cast<uint64_t>(w.integer("seed", 0, INT64_MAX, 1));
-    e.museum.hall = w.number("hall_m", 5, 500, e.museum.hall);
-    e.museum.exhibits = static_cast<int>(w.integer("exhibits", 0, 1000, e.museum.exhibits));
+    e.museum.scans = static_cast<int>(w.integer("count", 1, 1000000, 1000, "scans of the synthetic museum"));
+    e.museum.seed = static_cast<uint64_t>(w.integer("seed", 0, INT64_MAX, 1, "the museum's random seed"));
+    e.museum.hall = w.number("hall_m", 5, 500, e.museum.hall, "the museum hall's side");
+    e.museum.exhibits = static_cast<int>(w.integer("exhibits", 0, 1000, e.museum.exhibits, "exhibits in the hall"));
     if (w.has("odometry_noise")) {
-      Section n = w.section("odometry_noise");
+      Section n = w.section("odometry_noise", "noise added to the odometry prior");
       e.odometry_noise = true;
-      e.noise.translation = n.number("translation", 0, 1);
-      e.noise.rotation_deg_per_m = n.number("rotation_deg_per_m", 0, 90);
-      e.noise.seed = static_cast<uint64_t>(n.integer("seed", 0, INT64_MAX, 1));
+      e.noise.translation = n.number("translation", 0, 1, {}, "relative translation error");
+      e.noise.rotation_deg_per_m = n.number("rotation_deg_per_m", 0, 90, {}, "rotation error per metre travelled");
+      e.noise.seed = static_cast<uint64_t>(n.integer("seed", 0, INT64_MAX, 1, "the noise's random seed"));
       n.finish();
+    } else {  // no shipped config adds noise: its keys as the branch above reads them, for the reference
+      w.declare("odometry_noise", "mapping", "", "", false, "noise added to the odometry prior (absent: none)");
+      w.declare("odometry_noise.translation", "number", "[0, 1]", "", true, "relative translation error");
+      w.declare("odometry_noise.rotation_deg_per_m", "number", "[0, 90]", "", true, "rotation error per metre travelled");
+      w.declare("odometry_noise.seed", "integer", "[0, 9223372036854775807]", "1", false, "the noise's random seed");
     }
     w.finish();
   }
   {
-    Section s = root.section("slam");
-    e.slam.pixel = s.number("pixel_m", 0.01, 10, e.slam.pixel);
-    e.slam.border = s.number("border_m", 0, 100, e.slam.border);
-    e.slam.max_dist = static_cast<float>(s.integer("max_dist", 1, 100, 10));
+    Section s = root.section("slam", "the SLAM's parameters (MATLAB LaserSLAM's)");
+    e.slam.pixel = s.number("pixel_m", 0.01, 10, e.slam.pixel, "the coarse grid's cell; the fine grid's is half");
+    e.slam.border = s.number("border_m", 0, 100, e.slam.border, "the grid's border around the local map");
+    e.slam.max_dist = static_cast<float>(s.integer("max_dist", 1, 100, 10, "the document's maxDist: the EDT's bound [cells]"));
     if (e.slam.max_dist != hls::kEdtMaxDist)
       s.fail(YAML::Node(), "max_dist", fmt::format("the EDT kernel is built for max_dist {}", hls::kEdtMaxDist));
-    const std::string edt = s.choice("edt", {"bounded", "exact", "naive"}, "bounded");
+    const std::string edt = s.choice("edt", {"bounded", "exact", "naive"}, "bounded", "which distance transform the software runs");
     // When the fine grid is built: the reading of Figure 9's two transforms (sim/figure9.h).
-    e.slam.fine_grid = s.choice("fine_grid", {"key_scans", "every_scan"}, fine_grid_name(kDefaultFineGrid)) == "every_scan"
+    e.slam.fine_grid = s.choice("fine_grid", {"key_scans", "every_scan"}, fine_grid_name(kDefaultFineGrid), "the reading of Figure 9: the fine grid built every scan or at key scans") == "every_scan"
                            ? sw::FineGrid::every_scan
                            : sw::FineGrid::key_scans;
     // The platforms run the document's bounded EDT; its fast exact-count form stands in
@@ -93,21 +98,21 @@ SlamExperiment load_slam_experiment(const std::string& file, const TreeSource* s
     s.finish();
   }
   {
-    Section h = root.section("accelerator");
-    e.dma_demo_words = static_cast<uint64_t>(h.integer("dma_demo_words", 1, 1ll << 30, 3840ll * 2160ll));
-    e.hls_map_side = static_cast<int>(h.integer("hls_map_side", 1, hls::kEdtMaxSide, 10));
-    e.cosim_grid_side = static_cast<int>(h.integer("cosim_grid_side", 4, hls::kEdtMaxSide, 120));
-    e.tlast_connected = h.choice("tlast", {"connected", "unconnected"}, "connected") == "connected";
-    e.directives.unroll = static_cast<int>(h.integer("unroll", 1, 8, 1));
+    Section h = root.section("accelerator", "the EDT IP on the KV260");
+    e.dma_demo_words = static_cast<uint64_t>(h.integer("dma_demo_words", 1, 1ll << 30, 3840ll * 2160ll, "the PYNQ DMA demo's transfer Table 8 measures (3840 x 2160) [words]"));
+    e.hls_map_side = static_cast<int>(h.integer("hls_map_side", 1, hls::kEdtMaxSide, 10, "the document's C/RTL co-simulation map side [cells]"));
+    e.cosim_grid_side = static_cast<int>(h.integer("cosim_grid_side", 4, hls::kEdtMaxSide, 120, "the side of the grid crop offloaded through the co-simulation [cells]"));
+    e.tlast_connected = h.choice("tlast", {"connected", "unconnected"}, "connected", "the DMA's TLAST connected, or not (the document's Figure 15 failure: exit 3)") == "connected";
+    e.directives.unroll = static_cast<int>(h.integer("unroll", 1, 8, 1, "the window loop's unroll and the grid's cyclic partition: 1 or 8 (Table 7)"));
     if (e.directives.unroll != 1 && e.directives.unroll != 8)
       h.fail(YAML::Node(), "unroll", "the EDT kernel is built for UNROLL 1 (default directives) or 8");
-    e.directives.merge = h.boolean("loop_merge", false);
-    e.integration = h.choice("integration", {"axi_dma", "axis_fifo"}, "axi_dma");
-    if (h.has("rtl_full_size")) e.rtl_full_size = load_rtl_full_size(h.section("rtl_full_size"));
+    e.directives.merge = h.boolean("loop_merge", false, "the output loop merged into processing (Table 7)");
+    e.integration = h.choice("integration", {"axi_dma", "axis_fifo"}, "axi_dma", "how the EDT IP is attached: AXI DMA or the AXI4-Stream FIFO by PIO");
+    if (h.has("rtl_full_size")) e.rtl_full_size = load_rtl_full_size(h.section("rtl_full_size", "the full-size RTL check on sampled scans"));
     h.finish();
   }
   if (e.integration == "axis_fifo" || root.has("axis_fifo")) {
-    Section f = root.section("axis_fifo");
+    Section f = root.section("axis_fifo", "the AXI4-Stream FIFO core (PG080), with integration: axis_fifo");
     e.fifo = load_axis_fifo(f, e.kria.pl_clock_hz);
     if (!e.fifo.rx_cut_through)
       f.fail(f.node()["receive"], "receive",

@@ -38,24 +38,26 @@ OffloadExperiment load_offload_experiment(const std::string& file, const TreeSou
   OffloadExperiment e;
   e.file = file;
   Section root = Section::load(file, &e.params, source);
-  e.name = root.text("experiment");
-  root.choice("kind", {"offload"});
-  root.text("description", "");
+  e.name = root.text("experiment", {}, "the experiment's name, in reports");
+  root.choice("kind", {"offload"}, {}, "the application that runs it (sim/application.h)");
+  root.text("description", "", "what it is for, for people");
   const std::string plat = platform_file(root);
   {
-    Section o = root.section("offload");
-    e.kernel = o.text("kernel");
+    Section o = root.section("offload", "the one offload: a kernel, its input, the attachment");
+    e.kernel = o.text("kernel", {}, "a declared kernel variant with one input stream (cosim kernels)");
     const KernelDescriptor d = single_input_kernel(o, "kernel", e.kernel, "offload");
-    e.integration = o.choice("integration", {"xillybus", "axis_fifo", "axi_dma", "axi_dma_acp"});
+    e.integration = o.choice("integration", {"xillybus", "axis_fifo", "axi_dma", "axi_dma_acp"}, {}, "how the kernel is attached to the PS");
     e.integration_at = o.where(o.node()["integration"]);
-    e.binding = o.choice("binding", {"direct", "tlm"}, "direct");
+    e.binding = o.choice("binding", {"direct", "tlm"}, "direct", "the PS's register port and the DMA's memory: direct calls or TLM-2.0 sockets");
     if (e.binding == "tlm" && e.integration == "xillybus")
       o.refuse(YAML::Node(), "binding", "Xillybus is reached through device files here, not a memory-mapped bus: direct only");
-    e.words = static_cast<uint64_t>(o.integer("words", 8, 1 << 24));
-    e.seed = static_cast<uint64_t>(o.integer("seed", 0, INT64_MAX, 1));
+    e.words = static_cast<uint64_t>(o.integer("words", 8, 1 << 24, {}, "beats the input generator makes (a 64-bit port moves 8 bytes a beat) [words]"));
+    e.seed = static_cast<uint64_t>(o.integer("seed", 0, INT64_MAX, 1, "the input generator's random seed"));
     e.options = kernel_options(o, d);
     const fs::path here = fs::path(file).parent_path();
     const models::KernelEntry& k = kernel_entry(e.kernel);
+    o.declare("input", "text", "", "", false, "the input from a file beside this one (.bin/.raw, .csv, .npy) instead of the generator's");
+    o.declare("reference", "text", "", "", false, "the output the kernel must give, from a file, if not its golden model's");
     for (auto [key, path] : {std::pair<const char*, std::string*>{"input", &e.input_file}, {"reference", &e.reference_file}})
       if (o.has(key)) {
         *path = (here / o.text(key)).string();
@@ -65,11 +67,11 @@ OffloadExperiment load_offload_experiment(const std::string& file, const TreeSou
       o.fail(YAML::Node(), "kernel", fmt::format("{} has no input generator: name a file as offload.input", e.kernel));
     if (e.reference_file.empty() && !k.golden)
       o.fail(YAML::Node(), "kernel", fmt::format("{} has no golden model: name a file as offload.reference", e.kernel));
-    e.xillybus_chunk_bytes = static_cast<size_t>(o.integer("xillybus_chunk_bytes", 4, 1 << 24, 4096));
-    e.xillybus_tlast_on_close = o.choice("xillybus_tlast", {"never", "on_close"}, "never") == "on_close";
+    e.xillybus_chunk_bytes = static_cast<size_t>(o.integer("xillybus_chunk_bytes", 4, 1 << 24, 4096, "bytes a write() or read() call through Xillybus"));
+    e.xillybus_tlast_on_close = o.choice("xillybus_tlast", {"never", "on_close"}, "never", "when the last word carries TLAST through Xillybus: never, or on close()") == "on_close";
     o.finish();
   }
-  Section fifo = root.section("axis_fifo");
+  Section fifo = root.section("axis_fifo", "the AXI4-Stream FIFO core (PG080) as the block design sets it");
   e.platform = load_platform(plat, source);
   e.fifo = load_axis_fifo(fifo, e.platform.pl_clock_hz);
   root.finish();

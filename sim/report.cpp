@@ -95,15 +95,18 @@ void write_offload_run(const std::string& dir, const OffloadExperiment& e, const
 
 std::vector<Published> load_published(const std::string& file) {
   Section root = Section::load(file, nullptr);
-  root.text("paper");
-  root.text("document");
+  root.text("paper", {}, "the paper's id (cosim reproduce --paper)");
+  root.text("document", {}, "the document's citation");
   std::vector<Published> out;
   YAML::Node figs = YAML::LoadFile(file)["figures"];
-  Section fs_ = root.section("figures");
+  Section fs_ = root.section("figures", "each figure by its id (p1.hw.total_ms)");
+  fs_.names("FIGURE");
   for (auto it = figs.begin(); it != figs.end(); ++it) {
     const std::string id = it->first.Scalar();
-    Section f = fs_.section(id);
-    Published p{id, f.text("unit"), f.text("source"), f.number("value", -1e300, 1e300), {}};
+    Section f = fs_.section(id, "a figure: value, unit, where it stands, what it derives from");
+    Published p{id, f.text("unit", {}, "its unit (ms, s, x, LUT, fraction, ...)"), f.text("source", {}, "where in the document it stands"), f.number("value", -1e300, 1e300, {}, "its value as published"), {}};
+    f.declare("derived_from", "list of figure ids", "", "", false,
+              "the figures it was computed from: reports show it, but count it once, through them");
     if (f.has("derived_from")) {
       const YAML::Node list = f.node()["derived_from"];
       if (!list.IsSequence() || list.size() == 0) f.fail(list, "derived_from", "expected a list of figure ids");

@@ -13,8 +13,8 @@ using nlohmann::json;
 
 RtlFullSizeParams load_rtl_full_size(Section s) {
   RtlFullSizeParams p;
-  p.draws = static_cast<int>(s.integer("draws", 2, 64, p.draws));
-  p.seed = static_cast<uint64_t>(s.integer("seed", 0, INT64_MAX, int64_t(p.seed)));
+  p.draws = static_cast<int>(s.integer("draws", 2, 64, p.draws, "scans drawn for the full-size RTL run"));
+  p.seed = static_cast<uint64_t>(s.integer("seed", 0, INT64_MAX, int64_t(p.seed), "the draw's random seed"));
   s.finish();
   return p;
 }

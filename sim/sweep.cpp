@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -125,7 +126,8 @@ SweepAxis read_axis(const std::string& file, const std::string& key, const YAML:
   return a;
 }
 
-void set_path(YAML::Node root, const std::vector<std::string>& path, const YAML::Node& value) {
+void set_path(YAML::Node root, const std::vector<std::string>& path, const YAML::Node& value,
+              const char* source = "the sweep's value") {
   YAML::Node n = root;
   for (size_t i = 0; i + 1 < path.size(); ++i) {
     if (!n[path[i]].IsMap()) n[path[i]] = YAML::Node(YAML::NodeType::Map);
@@ -135,7 +137,7 @@ void set_path(YAML::Node root, const std::vector<std::string>& path, const YAML:
   if (const YAML::Node old = n[path.back()]; old.IsMap() && old["value"].IsDefined()) {
     YAML::Node p(YAML::NodeType::Map);
     p["value"] = YAML::Clone(value);
-    p["source"] = "the sweep's value";
+    p["source"] = source;
     n[path.back()] = p;
     return;
   }
@@ -285,6 +287,60 @@ void resolve(const Sweep& s, const YAML::Node& base_tree, SweepPoint& p) {
   p.hash = hash.hex();
 }
 
+}  // namespace
+
+std::unique_ptr<Application> load_with_overrides(const std::string& file, const std::vector<std::string>& sets) {
+  if (sets.empty()) return load_application(file);
+  const YAML::Node base_tree = load_tree(file);
+  YAML::Node tree = YAML::Clone(base_tree);
+  std::vector<Override> overrides;
+  for (const std::string& set : sets) {
+    const size_t eq = set.find('=');
+    Override o;
+    o.axis = set.substr(0, eq);
+    const std::vector<std::string> parts = split_dots(o.axis);
+    if (eq == std::string::npos || std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); }))
+      throw ConfigError(fmt::format("--set {}: expected KEY=VALUE, KEY a dotted key of the experiment "
+                                    "(e.g. --set workload.points=20000)", set));
+    o.value = YAML::Node(set.substr(eq + 1));
+    targets(file, base_tree, o);
+    overrides.push_back(o);
+  }
+  for (const Override& o : overrides)
+    if (o.file == file) set_path(tree, o.path, o.value, "--set");
+  // A platform key goes into the platform the experiment names, after its own --set.
+  for (Override& o : overrides)
+    if (o.file != file) targets(file, tree, o);
+  const std::string file_c = canonical(file);
+  const TreeSource source = [&](const std::string& f) -> YAML::Node {
+    const std::string c = canonical(f);
+    YAML::Node t = c == file_c ? YAML::Clone(tree) : YAML::Clone(load_tree(f));
+    if (c != file_c)
+      for (const Override& o : overrides)
+        if (o.file != file && canonical(o.file) == c) set_path(t, o.path, o.value, "--set");
+    return t;
+  };
+  try {
+    return load_application(file, &source);
+  } catch (const ConfigError& e) {
+    // An error about a value put in stands at the --set that put it in: its file position
+    // would be a line the user never wrote.
+    for (size_t i = 0; i < overrides.size(); ++i)
+      if (!e.file.empty() && canonical(e.file) == canonical(overrides[i].file) &&
+          related(e.key, fmt::format("{}", fmt::join(overrides[i].path, "."))))
+        throw ConfigError(fmt::format("--set {}: {}", sets[i], e.reason), e.file, e.key, e.reason);
+    // A refusal found after loading names the experiment's keys it is about.
+    if (const auto* refused = dynamic_cast<const Infeasible*>(&e))
+      for (const std::string& k : refused->keys)
+        for (size_t i = 0; i < overrides.size(); ++i)
+          if (related(k, overrides[i].axis))
+            throw ConfigError(fmt::format("--set {}: {}", sets[i], e.what()), e.file, e.key, e.reason);
+    throw;
+  }
+}
+
+namespace {
+
 bool keeps(const Sweep& s, const SweepConstraint& c, const SweepPoint& p) {
   auto value_of = [&](const std::string& key) -> std::string {
     for (const auto& [k, v] : p.values)
@@ -320,9 +376,9 @@ Sweep load_sweep(const std::string& file) {
   Sweep s;
   s.file = file;
   Section root = Section::load(file, nullptr);
-  s.name = root.text("sweep");
-  root.text("description", "");
-  const std::string base = root.text("base");
+  s.name = root.text("sweep", {}, "the sweep's name");
+  root.text("description", "", "what it asks, for people");
+  const std::string base = root.text("base", {}, "the experiment every point starts from, relative to this file");
   s.base = (fs::path(file).parent_path() / base).string();
   std::error_code ec;
   if (!fs::exists(s.base, ec)) root.fail(root.node()["base"], "base", fmt::format("no experiment file {}", s.base));
@@ -334,13 +390,15 @@ Sweep load_sweep(const std::string& file) {
     group.push_back(std::move(a));
   };
   if (root.has("axes")) {
-    const YAML::Node n = root.section("axes").node();
+    const YAML::Node n = root.section("axes", "each a dotted key of the base (platform.KEY for its platform) with a list of values or a range {from, to, step or factor}").node();
     for (auto it = n.begin(); it != n.end(); ++it) {
       std::vector<SweepAxis> g;
       add_axis(read_axis(file, it->first.Scalar(), it->second, it->first.Mark()), it->first.Mark(), g);
       s.factors.push_back({g});
     }
   }
+  root.declare("zip", "list of mappings", "", "", false, "groups of axes that advance together, not as a product");
+  root.declare("constraints", "list of text", "", "", false, "points kept: each \"AXIS OP VALUE-or-AXIS\", OP one of == != < <= > >=");
   if (root.has("zip")) {
     const YAML::Node z = root.node()["zip"];
     if (!z.IsSequence()) fail_at(file, z.Mark(), "zip", "expected a list of groups, each a mapping of axes");
@@ -372,29 +430,30 @@ Sweep load_sweep(const std::string& file) {
     }
   }
   {
-    Section r = root.section("report");
-    s.latency_key = r.text("latency");
+    Section r = root.section("report", "what summary.md and plots/ show");
+    s.latency_key = r.text("latency", {}, "the figure the points are ranked and plotted by");
     auto ends = [&](const std::string& suffix) {
       return s.latency_key.size() > suffix.size() && s.latency_key.compare(s.latency_key.size() - suffix.size(), suffix.size(), suffix) == 0;
     };
     s.latency_unit = ends("_ms") ? "ms" : ends("_us") ? "us" : "s";
     if (r.has("lines")) {
-      Section l = r.section("lines");
-      s.lines_x = l.text("x");
-      s.lines_by = l.text("by");
-      s.lines_per = l.text("per", "");
+      Section l = r.section("lines", "a latency plot with a line per value of a key");
+      s.lines_x = l.text("x", {}, "the x axis: a key");
+      s.lines_by = l.text("by", {}, "a line per value of this key");
+      s.lines_per = l.text("per", "", "a plot per value of this key");
       for (const std::string& k : {s.lines_by, s.lines_per})
         if (!k.empty() && !keys.count(k))
           l.fail(YAML::Node(), k == s.lines_by ? "by" : "per", fmt::format("'{}' is not an axis (did you mean '{}'?)", k, closest(k, keys)));
       l.finish();
     }
+    r.declare("plots", "list of mappings", "", "", false, "more plots, each {x: KEY, y: KEY}");
     if (r.has("plots")) {
       const YAML::Node ps = r.node()["plots"];
       if (!ps.IsSequence()) fail_at(file, ps.Mark(), "report.plots", "expected a list of {x: KEY, y: KEY}");
       for (const auto& pn : ps) {
         if (!pn.IsMap()) fail_at(file, pn.Mark(), "report.plots", "each plot is a mapping {x: KEY, y: KEY}");
         Section ps_(std::make_shared<const std::string>(file), pn, "report.plots", nullptr);
-        s.plots.emplace_back(ps_.text("x"), ps_.text("y"));
+        s.plots.emplace_back(ps_.text("x", {}, "the x axis: a key"), ps_.text("y", {}, "the y axis: a key"));
         ps_.finish();
       }
     }

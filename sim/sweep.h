@@ -69,6 +69,12 @@ struct Sweep {
 // ConfigError at its position in the sweep file.
 Sweep load_sweep(const std::string& file);
 
+// `cosim run CONFIG --set KEY=VALUE ...`: the experiment with each VALUE put in at its
+// dotted KEY, as a sweep's axis puts its values in (platform.KEY goes into the platform
+// file the experiment names), and validated by the same loaders. An error about a value
+// put in is "--set KEY=VALUE: what", with the closest valid key for an unknown one.
+std::unique_ptr<Application> load_with_overrides(const std::string& file, const std::vector<std::string>& sets);
+
 struct SweepOptions {
   std::string backend = "local";   // local (forked processes) or slurm (a job array)
   int jobs = 1;                    // local: points run at once

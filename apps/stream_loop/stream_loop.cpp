@@ -60,15 +60,20 @@ struct Work {
 Work load_work(Section& parent, const std::string& key) {
   Work w;
   if (!parent.has(key)) return w;
-  Section s = parent.section(key);
+  Section s = parent.section(key, key == "work" ? "the PS's work an iteration, before the offload: a loop of sw/ with times, or cycles with their source"
+                                                : "the PS's work on the result an iteration");
   if (s.has("loop")) {
     std::vector<std::string> loops(sw::kLoopKeys.begin(), sw::kLoopKeys.end());
-    w.loop = s.choice("loop", loops);
-    w.times = uint64_t(s.integer("times", 0, int64_t(1) << 40));
+    w.loop = s.choice("loop", loops, {}, "a loop of sw/ whose measured mix prices the work");
+    w.times = uint64_t(s.integer("times", 0, int64_t(1) << 40, {}, "iterations of that loop"));
   } else {
-    w.cycles = uint64_t(s.integer("cycles", 0, int64_t(1) << 40));
+    // The other form, for the reference: no shipped config prices its work by a loop.
+    s.declare("loop", "choice", fmt::format("{}", fmt::join(sw::kLoopKeys, " | ")), "", false,
+              "a loop of sw/ whose measured mix prices the work (with times)");
+    s.declare("times", "integer", fmt::format("[0, {}]", int64_t(1) << 40), "", false, "iterations of that loop");
+    w.cycles = uint64_t(s.integer("cycles", 0, int64_t(1) << 40, {}, "CPU cycles, when no loop of sw/ stands for the work [cycles]"));
     // Cycles nobody measured: the config says where they come from.
-    w.source = s.text("source");
+    w.source = s.text("source", {}, "where those cycles come from");
   }
   s.finish();
   return w;
@@ -91,14 +96,14 @@ StreamLoop load_stream_loop(const std::string& file, const TreeSource* source) {
   StreamLoop e;
   e.file = file;
   Section root = Section::load(file, &e.params, source);
-  root.choice("kind", {"stream_loop"});
-  e.name = root.text("experiment");
-  root.text("description", "");
+  root.choice("kind", {"stream_loop"}, {}, "the application that runs it (sim/application.h)");
+  e.name = root.text("experiment", {}, "the experiment's name, in reports");
+  root.text("description", "", "what it is for, for people");
   e.platform = load_platform(platform_file(root), source);
   {
-    Section l = root.section("loop");
-    e.iterations = uint64_t(l.integer("iterations", 1, 1 << 20));
-    e.kernel = l.text("kernel");
+    Section l = root.section("loop", "the loop: N iterations of PS work, an offload, consuming the result");
+    e.iterations = uint64_t(l.integer("iterations", 1, 1 << 20, {}, "iterations of the loop"));
+    e.kernel = l.text("kernel", {}, "a declared kernel variant with one input stream (cosim kernels)");
     const KernelDescriptor d = single_input_kernel(l, "kernel", e.kernel, "loop");
     const auto ports = d.ports_of(d.variant(e.kernel));
     e.in_bits = ports.front().width_bits;
@@ -106,24 +111,24 @@ StreamLoop load_stream_loop(const std::string& file, const TreeSource* source) {
     const models::KernelEntry& k = kernel_entry(e.kernel);
     if (!k.input || !k.golden)
       l.refuse(YAML::Node(), "kernel", fmt::format("{} needs an input generator and a golden model for the loop", e.kernel));
-    e.words = uint64_t(l.integer("words", 8, 1 << 24));
-    e.seed = uint64_t(l.integer("seed", 0, INT64_MAX, 1));
+    e.words = uint64_t(l.integer("words", 8, 1 << 24, {}, "beats offloaded an iteration [words]"));
+    e.seed = uint64_t(l.integer("seed", 0, INT64_MAX, 1, "the input generator's random seed"));
     e.options = kernel_options(l, d);
     e.work = load_work(l, "work");
     e.consume = load_work(l, "consume");
-    e.overlap = l.boolean("overlap", false);
+    e.overlap = l.boolean("overlap", false, "double buffering: the PS works on the next frame while the kernel runs");
     l.finish();
   }
   {
-    Section a = root.section("attach");
-    e.attach.integration = a.choice("integration", attachment_names());
+    Section a = root.section("attach", "how the kernel is attached");
+    e.attach.integration = a.choice("integration", attachment_names(), {}, "how the kernel is attached to the PS");
     e.attach.at = a.where(a.node()["integration"]);
-    e.attach.binding = a.choice("binding", {"direct", "tlm"}, "direct");
-    e.attach.xillybus_chunk_bytes = size_t(a.integer("xillybus_chunk_bytes", 4, 1 << 24, 4096));
-    e.attach.xillybus_tlast_on_close = a.choice("xillybus_tlast", {"never", "on_close"}, "on_close") == "on_close";
+    e.attach.binding = a.choice("binding", {"direct", "tlm"}, "direct", "the PS's register port and the DMA's memory: direct calls or TLM-2.0 sockets");
+    e.attach.xillybus_chunk_bytes = size_t(a.integer("xillybus_chunk_bytes", 4, 1 << 24, 4096, "bytes a write() or read() call through Xillybus"));
+    e.attach.xillybus_tlast_on_close = a.choice("xillybus_tlast", {"never", "on_close"}, "on_close", "when the last word carries TLAST through Xillybus: never, or on close()") == "on_close";
     a.finish();
   }
-  if (root.has("axis_fifo")) e.attach.fifo = load_axis_fifo(root.section("axis_fifo"), e.platform.pl_clock_hz);
+  if (root.has("axis_fifo")) e.attach.fifo = load_axis_fifo(root.section("axis_fifo", "the AXI4-Stream FIFO core (PG080) as the block design sets it"), e.platform.pl_clock_hz);
   else if (e.attach.integration == "axis_fifo")
     root.fail(YAML::Node(), "axis_fifo", "missing: attach.integration axis_fifo needs the FIFO core's build options");
   root.finish();
