@@ -27,7 +27,8 @@ const ApplicationKind& application_kind(const std::string& file, const TreeSourc
   std::vector<Param> unused;
   Section root = Section::load(file, &unused, source);
   if (!root.node().IsMap()) root.fail(root.node(), "kind", "expected a mapping (an experiment config)");
-  if (!root.has("kind"))
+  // Not Section::has: that marks a key optional in the configuration reference.
+  if (const YAML::Node k = root.node()["kind"]; !k.IsDefined() || k.IsNull())
     root.fail(YAML::Node(), "kind",
               fmt::format("missing: an experiment names its application (one of: {})", fmt::join(kinds, ", ")));
   const std::string kind = root.choice("kind", std::vector<std::string>(kinds.begin(), kinds.end()));

@@ -211,6 +211,9 @@ std::string config_reference(const std::string& source_dir) {
     std::string key;
     std::vector<std::string> types, ranges, defaults, meanings;
     bool required = true, asked_only = true;
+    // Probed with Section::has: a reader asks whether an optional key is there. A list
+    // read by hand is probed too, and says itself when it is required (declare()).
+    bool probed = false, declared_required_list = false;
   };
   std::vector<std::vector<Key>> keys(schemas.size());
   for (const KeyDeclaration& d : decls) {
@@ -219,13 +222,14 @@ std::string config_reference(const std::string& source_dir) {
     const std::string k = d.key.find('[') == std::string::npos ? d.key : std::regex_replace(d.key, item, "[]");
     auto it = std::find_if(keys[s].begin(), keys[s].end(), [&](const Key& x) { return x.key == k; });
     if (it == keys[s].end()) {
-      keys[s].push_back({k, {}, {}, {}, {}, true, true});
+      keys[s].push_back({k, {}, {}, {}, {}, true, true, false, false});
       it = keys[s].end() - 1;
     }
-    if (d.type.empty()) {  // Section::has: absent somewhere, so optional
-      if (d.fallback == "absent") it->required = false;
+    if (d.type.empty()) {  // Section::has
+      it->probed = true;
       continue;
     }
+    if (d.required && d.type.find("list") != std::string::npos) it->declared_required_list = true;
     it->asked_only = false;
     add_unique(it->types, d.type);
     add_unique(it->ranges, range_text(d.range));
@@ -233,6 +237,10 @@ std::string config_reference(const std::string& source_dir) {
     add_unique(it->meanings, d.meaning);
     if (!d.required) it->required = false;
   }
+
+  for (auto& ks : keys)
+    for (Key& k : ks)
+      if (k.probed && !k.declared_required_list) k.required = false;
 
   // A key after its mapping, however late a file declared it: the order of first
   // declaration, key by key along its path.

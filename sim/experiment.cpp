@@ -99,7 +99,7 @@ Platform load_platform(const std::string& file, const TreeSource* source) {
     Section c = cpu.section("cycles", "cycles an instruction of each class costs, each a parameter (every class the mix table counts)");
     for (size_t k = 0; k < models::kInsnClasses; ++k) {
       const std::string cls(models::kInsnClassNames[k]);
-      if (c.has(cls)) p.cpu.cycles[k] = c.param(cls, 0, 1000, "cycles an instruction of this class costs [cycles]").value;
+      if (c.has(cls)) p.cpu.cycles[k] = c.param(cls, 0, 1000, "cycles an instruction of this class costs; required when the mix table counts the class [cycles]").value;
       else if (models::counts_class(p.cpu.mixes, k))
         c.fail({}, cls, fmt::format("missing: the mix table {} counts {} instructions", p.cpu.mixes.name, cls));
     }
