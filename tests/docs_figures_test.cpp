@@ -75,3 +75,24 @@ TEST(DocsFigures, AMarkerNamingNoFigureFails) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("has no figure p1.no_such"), std::string::npos) << r.err;
 }
+
+// Every picture the docs embed and every file they link is there: a renamed plot or a
+// moved page breaks a front door silently otherwise.
+TEST(DocsLinks, EveryLinkedFileAndEmbeddedPictureExists) {
+  const fs::path root(COSIM_SOURCE_DIR);
+  std::vector<fs::path> pages = {root / "README.md", root / "results/README.md", root / "CHANGELOG.md"};
+  for (const auto& e : fs::directory_iterator(root / "docs"))
+    if (e.path().extension() == ".md") pages.push_back(e.path());
+  const std::regex link(R"(\]\(([^)\s#]+)(#[^)\s]*)?\))"), fence("```[^]*?```");
+  size_t pictures = 0;
+  for (const fs::path& page : pages) {
+    const std::string text = std::regex_replace(slurp(page), fence, "");
+    for (std::sregex_iterator it(text.begin(), text.end(), link), end; it != end; ++it) {
+      const std::string target = (*it)[1];
+      if (target.rfind("http", 0) == 0 || target.rfind("mailto:", 0) == 0) continue;
+      EXPECT_TRUE(fs::exists(page.parent_path() / target)) << page.lexically_relative(root) << ": " << target;
+      pictures += fs::path(target).extension() == ".png";
+    }
+  }
+  EXPECT_GE(pictures, 20u) << "results/README.md embeds the results' pictures";
+}
