@@ -111,11 +111,14 @@ def value(args):
         except ValueError:
             return text
     else:  # a JSON mapping: a dotted path
-        v = data
-        for part in plain[0].split("."):
-            if not isinstance(v, dict) or part not in v:
+        v, parts, i = data, plain[0].split("."), 0
+        while i < len(parts):  # a key may hold dots itself ("kria.hw.total_s"): the longest that matches
+            for j in range(len(parts), i, -1):
+                if isinstance(v, dict) and ".".join(parts[i:j]) in v:
+                    v, i = v[".".join(parts[i:j])], j
+                    break
+            else:
                 raise Stale(f"{source} has no {plain[0]}")
-            v = v[part]
     if unit in ("fraction",):
         return f"{100 * v:.{max(0, digits - 2)}f} %"
     if unit in ("x",):
