@@ -80,7 +80,8 @@ int sc_main(int argc, char** argv) {
                   "platform.KEY for the platform's), checked as the file is (repeatable; "
                   "docs/config-reference.md lists the keys)")
       ->allow_extra_args(false)
-      ->default_str("");  // a list, empty unless given: no "[]" in the help
+      ->default_str("")  // a list, empty unless given: no "[]" in the help
+      ->type_name("KEY=VALUE");
   run->add_option("--trace", trace,
                   "write the Verilated kernels' waves (FST, first 2M cycles) to FILE.KERNEL.fst (a SLAM run: "
                   "its co-simulated EDT offload)");
@@ -89,7 +90,7 @@ int sc_main(int argc, char** argv) {
                   "a SLAM run is refused when its grids could exceed this many cells")
       ->check(CLI::PositiveNumber);
   run->footer(footer("cosim run configs/experiments/cabanes2019.yaml --out out/run2 --set workload.points=20000 "
-                     "--set platform.pl.clock_mhz=150"));
+                     "--set mapping.box_slicing=sw"));
   auto* rep = app.add_subcommand("reproduce", "reproduce a paper's published figures");
   rep->add_option("--out", out, "output directory (figures.json, REPRODUCTION.md)")->required();
   rep->add_option("--paper", paper, "cabanes2019 (ZedBoard segmentation) or nus2024 (SLAM on the KV260)");
@@ -167,7 +168,9 @@ int sc_main(int argc, char** argv) {
   syn->add_option("module", synth_module, "a declared kernel variant (cosim kernels), or a top module rtl/MODULE.sv")->required();
   syn->add_option("--family", synth_family, "xc7 (Zynq-7000) or xcup (Zynq UltraScale+, K26)")
       ->check(CLI::IsMember({"xc7", "xcup"}));
-  syn->add_option("--param", synth_params, "PARAM=VALUE, e.g. UNROLL=8 (repeatable)")->default_str("");
+  syn->add_option("--param", synth_params, "PARAM=VALUE, e.g. UNROLL=8 (repeatable)")
+      ->default_str("")
+      ->type_name("PARAM=VALUE");
   syn->footer(footer("cosim synth edt_kernel --family xcup --param UNROLL=8"));
   bool list_resource_builds = false;
   auto* krn = app.add_subcommand("kernels", "list the declared kernels (kernels/*/kernel.yaml): variants, ports, resources");
