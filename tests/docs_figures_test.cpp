@@ -83,7 +83,8 @@ TEST(DocsLinks, EveryLinkedFileAndEmbeddedPictureExists) {
   std::vector<fs::path> pages = {root / "README.md", root / "results/README.md", root / "CHANGELOG.md"};
   for (const auto& e : fs::directory_iterator(root / "docs"))
     if (e.path().extension() == ".md") pages.push_back(e.path());
-  const std::regex link(R"(\]\(([^)\s#]+)(#[^)\s]*)?\))"), fence("```[^]*?```");
+  // Markdown's ](target) and HTML's src="target".
+  const std::regex link(R"re((?:\]\(|src=")([^)"\s#]+)(#[^)"\s]*)?[)"])re"), fence("```[^]*?```");
   size_t pictures = 0;
   for (const fs::path& page : pages) {
     const std::string text = std::regex_replace(slurp(page), fence, "");
