@@ -212,10 +212,12 @@ class VerilatedKernel final : public StreamKernel {
     *pins_.clock = 1;
     top_->eval();
     if (fst_ && cycle < trace_until_) {
-      fst_->dump(2 * cycle * period_ps);
+      // At the simulated time of the edges, so that the waves line up with the run's
+      // report, gaps while the kernel waits included.
+      fst_->dump(now_ps);
       *pins_.clock = 0;
       top_->eval();
-      fst_->dump((2 * cycle + 1) * period_ps);
+      fst_->dump(now_ps + period_ps / 2);
     }
 
     for (size_t i = 0; i < in_.size(); ++i)

@@ -79,6 +79,15 @@ TEST(Cli, TraceWritesEachKernelsWaves) {
     EXPECT_NE(text.find("s_axis_tvalid_i"), std::string::npos) << f;
     EXPECT_NE(text.find("m_axis_tready_i"), std::string::npos) << f;
     EXPECT_GT(std::count(text.begin(), text.end(), '#'), 100) << "few time steps in " << f;
+    // The waves stand at the simulated time: a clock edge every half period of the
+    // ZedBoard's 100 MHz PL clock, in ps.
+    uint64_t last = 0, closest = UINT64_MAX;
+    for (size_t at = text.find("\n#"); at != std::string::npos; at = text.find("\n#", at + 1)) {
+      const uint64_t t = std::strtoull(text.c_str() + at + 2, nullptr, 10);
+      if (t > last) closest = std::min(closest, t - last);
+      last = t;
+    }
+    EXPECT_EQ(closest, 5000u) << f;
   }
 }
 
