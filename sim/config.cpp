@@ -85,6 +85,17 @@ size_t invalid_utf8(const std::string& s) {
 }
 }  // namespace
 
+namespace {
+ConfigReads* g_reads = nullptr;  // the innermost living ConfigReads
+}  // namespace
+
+ConfigReads::ConfigReads() : outer_(g_reads) { g_reads = this; }
+ConfigReads::~ConfigReads() { g_reads = outer_; }
+
+void ConfigReads::note(const std::string& file, const std::string& text) {
+  for (ConfigReads* r = g_reads; r; r = r->outer_) r->files_.emplace_back(file, text);
+}
+
 YAML::Node load_tree(const std::string& file) {
   if (const std::string why = input_file_problem(file); !why.empty())
     throw ConfigError(fmt::format("{}: cannot open: {}", file, why));
@@ -106,6 +117,7 @@ YAML::Node load_tree(const std::string& file) {
     throw ConfigError(fmt::format("{}:{}:{}: byte 0x{:02x} is not UTF-8 (a config file is UTF-8 text)", file, line,
                                   column, static_cast<unsigned char>(text[bad])));
   }
+  ConfigReads::note(file, text);
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {

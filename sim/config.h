@@ -10,6 +10,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -54,6 +55,22 @@ constexpr size_t kMaxConfigBytes = 1 << 20;
 // directory, a symlink loop), one over kMaxConfigBytes, a byte that is not UTF-8 (at its
 // line and column), a YAML syntax error (at its position).
 YAML::Node load_tree(const std::string& file);
+
+// While one lives, every config file load_tree reads is noted in it (the path and the
+// text): what a loaded experiment depends on (sim/result_cache.h keys its entries by them).
+class ConfigReads {
+ public:
+  ConfigReads();
+  ~ConfigReads();
+  ConfigReads(const ConfigReads&) = delete;
+  ConfigReads& operator=(const ConfigReads&) = delete;
+  const std::vector<std::pair<std::string, std::string>>& files() const { return files_; }
+  static void note(const std::string& file, const std::string& text);  // load_tree's hook
+
+ private:
+  std::vector<std::pair<std::string, std::string>> files_;
+  ConfigReads* outer_;
+};
 // Why `path` cannot be read as an input file ("no such file", "is a directory", the
 // system's reason, e.g. a symlink loop), or "" when it can.
 std::string input_file_problem(const std::string& path);

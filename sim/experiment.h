@@ -77,10 +77,13 @@ std::string platform_file(Section& root);
 models::AxisFifoIpParams load_axis_fifo(Section s, double stream_clock_hz);
 Experiment load_experiment(const std::string& file, const TreeSource* source = nullptr);
 
+class ResultCache;
 struct RunOptions {
   std::string trace_path;       // empty: no waves
   bool progress = false;        // a redrawn progress line on stderr (a terminal)
   bool progress_lines = false;  // else a line every 10 s of host time (sim/progress.h)
+  // A reproduction's: where its slow, rarely changed parts keep their answers (sim/result_cache.h).
+  const ResultCache* results = nullptr;
 };
 
 // Where `--trace FILE.fst` puts a kernel's waves: FILE.KERNEL.fst beside it. Each run
@@ -98,10 +101,15 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o);
 }  // namespace sim
 
 namespace sim {
-// Runs each experiment in its own forked process, all at once: SystemC elaborates one
+// Runs each experiment in its own forked process (as in_children does): SystemC elaborates one
 // design per process, and the caller never elaborates one itself. Errors come back as
 // the exception the run raised (InputError, SimulationFault, or runtime_error).
 std::vector<RunResult> run_isolated(const std::vector<Experiment>& experiments, const RunOptions& o);
-// Runs each function in its own forked process, all at once, and returns what each gave.
+// Runs each function in its own forked process, at most max_workers() at once, and returns
+// what each gave, in the jobs' order.
 std::vector<nlohmann::json> in_children(const std::vector<std::function<nlohmann::json()>>& jobs);
+// How many of in_children's processes run at once (`cosim reproduce -j`); 0, the
+// default, starts every job at once. Process-wide, as make's -j is; a child inherits it.
+void set_max_workers(int n);
+int max_workers();
 }  // namespace sim

@@ -1,3 +1,4 @@
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -47,30 +48,70 @@ std::string reap_child(const Child& c, int& status) {
   return text;
 }
 
+namespace {
+int g_max_workers = 0;  // 0: every job at once
+}  // namespace
+
+void set_max_workers(int n) { g_max_workers = n < 0 ? 0 : n; }
+int max_workers() { return g_max_workers; }
+
 std::vector<json> in_children(const std::vector<std::function<json()>>& jobs) {
-  std::vector<Child> children;
   const WorkerSignals guard;  // SIGTERM/SIGINT: the children are killed and reaped, then Interrupted
-  for (const auto& job : jobs) {
-    if (WorkerSignals::received()) break;
-    children.push_back(fork_child([&job] {
-      try {
-        return job().dump();
-      } catch (const sw::InputError& x) {
-        return json{{"input_error", x.what()}}.dump();
-      } catch (const SimulationFault& x) {
-        return json{{"fault", x.what()}}.dump();
-      } catch (const std::exception& x) {
-        return json{{"error", x.what()}}.dump();
+  const size_t limit = g_max_workers > 0 ? size_t(g_max_workers) : jobs.size();
+  struct Running {
+    size_t job;
+    Child child;
+    std::string text;
+  };
+  std::vector<Running> running;
+  std::vector<std::string> texts(jobs.size());
+  size_t next = 0;
+  // Each child's answer is read as it comes (poll), so that a child whose answer fills
+  // its pipe never holds a place while another is waited on; the answers keep the jobs'
+  // order whatever order the children end in.
+  while (true) {
+    while (running.size() < limit && next < jobs.size() && !WorkerSignals::received()) {
+      const auto& job = jobs[next];
+      running.push_back({next++, fork_child([&job] {
+                           try {
+                             return job().dump();
+                           } catch (const sw::InputError& x) {
+                             return json{{"input_error", x.what()}}.dump();
+                           } catch (const SimulationFault& x) {
+                             return json{{"fault", x.what()}}.dump();
+                           } catch (const std::exception& x) {
+                             return json{{"error", x.what()}}.dump();
+                           }
+                         }),
+                         {}});
+    }
+    if (running.empty()) break;
+    std::vector<pollfd> fds;
+    for (const Running& r : running) fds.push_back({r.child.fd, POLLIN, 0});
+    if (::poll(fds.data(), fds.size(), -1) < 0) {
+      if (errno == EINTR) continue;  // a signal: its handler killed the children, whose pipes now close
+      throw std::runtime_error("poll failed");
+    }
+    for (size_t i = fds.size(); i-- > 0;) {
+      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      Running& r = running[i];
+      char buf[65536];
+      const ssize_t n = ::read(r.child.fd, buf, sizeof buf);
+      if (n > 0) {
+        r.text.append(buf, size_t(n));
+        continue;
       }
-    }));
-  }
-  std::vector<json> answers;
-  for (const Child& c : children) {
-    int status;
-    const std::string text = reap_child(c, status);
-    answers.push_back(text.empty() ? json{{"error", "a simulation process died"}} : json::parse(text));
+      if (n < 0 && errno == EINTR) continue;
+      int status;
+      r.text += reap_child(r.child, status);  // at the end of its answer: closes and reaps
+      texts[r.job] = std::move(r.text);
+      running.erase(running.begin() + long(i));
+    }
   }
   WorkerSignals::check();
+  std::vector<json> answers;
+  for (const std::string& text : texts)
+    answers.push_back(text.empty() ? json{{"error", "a simulation process died"}} : json::parse(text));
   for (const json& a : answers) {
     if (a.contains("input_error")) throw sw::InputError(a["input_error"].get<std::string>());
     if (a.contains("fault")) throw SimulationFault(a["fault"].get<std::string>());

@@ -49,6 +49,12 @@ int sc_main(int argc, char** argv) {
   auto* rep = app.add_subcommand("reproduce", "reproduce a paper's published figures");
   rep->add_option("--out", out, "output directory (figures.json, REPRODUCTION.md)")->required();
   rep->add_option("--paper", paper, "cabanes2019 (ZedBoard segmentation) or nus2024 (SLAM on the KV260)");
+  rep->add_option("-j,--jobs", sim::reproduce_options().jobs,
+                  "worker processes at once (default: the machine's cores); the results are the same at any -j")
+      ->check(CLI::Range(1, 256));
+  rep->add_flag("--recompute", sim::reproduce_options().recompute,
+                "compute the cached parts again (the model-selection table, the full-size RTL check) and store them; "
+                "the cache is $COSIM_CACHE_DIR, else $XDG_CACHE_HOME/cosim, else ~/.cache/cosim");
   sim::LidarServerOptions lidar;
   auto* srv = app.add_subcommand("lidar-server", "serve LIDAR scans over HTTP, as the NUS document's simulator does");
   srv->add_option("--port", lidar.port, "TCP port (default 8080; 0 picks a free one)")->check(CLI::Range(0, 65535));

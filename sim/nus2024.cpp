@@ -624,7 +624,7 @@ RunResult run_slam_experiment(const SlamExperiment& e, const RunOptions& o, cons
                                   [&] { return cosim_edt_offload(e, crop, true, true); }});
   const json& offload = crops[0];
   const RtlFullSizeResult full_size_check =
-      rtl_full_size_check(full_size_grids, e.directives, edt_offload_runner(e, kRtlFullSizeIntegration), say);
+      rtl_full_size_check(full_size_grids, e.directives, edt_offload_runner(e, kRtlFullSizeIntegration), say, o.results);
 
   say("all scans, KV260 + EDT IP, co-simulated");
   const size_t max_cells = size_t(max_w + 4) * size_t(max_h + 4);

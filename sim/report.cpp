@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <fstream>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -16,6 +17,7 @@
 #include "sim/figure9.h"
 #include "sim/files.h"
 #include "sim/resources.h"
+#include "sim/result_cache.h"
 #include "sim/rtl_full_size.h"
 #include "sim/selection.h"
 
@@ -197,8 +199,26 @@ json kernel_resource_figures() {
   return {{"res.lut", ours.lut}, {"res.ff", ours.ff}, {"res.bram", ours.bram36}, {"res.dsp", ours.dsp}};
 }
 
-void reproduce_nus2024(const std::string& dir, const RunOptions& o) {
+// What a reproduction adds to the run options: -j's worker limit, and the result cache
+// for its experiment (reproduce_options()).
+struct ReproductionSetup {
+  ReproductionSetup(const std::string& config, const RunOptions& o)
+      : cache(result_cache_dir(), experiment_inputs_hash(config), reproduce_options().recompute,
+              [say = o.progress || o.progress_lines](const std::string& s) {
+                if (say) fmt::print(stderr, "[cosim] {}\n", s);
+              }),
+        options(o) {
+    set_max_workers(reproduce_options().jobs > 0 ? reproduce_options().jobs : int(std::thread::hardware_concurrency()));
+    options.results = &cache;
+  }
+  ResultCache cache;
+  RunOptions options;
+};
+
+void reproduce_nus2024(const std::string& dir, const RunOptions& options) {
   const fs::path src = COSIM_SOURCE_DIR;
+  const ReproductionSetup setup((src / "configs/experiments/nus2024.yaml").string(), options);
+  const RunOptions& o = setup.options;
   const std::string published_file = "configs/published/nus2024.yaml";
   const auto published = load_published((src / published_file).string());
   const SlamExperiment e = load_slam_experiment((src / "configs/experiments/nus2024.yaml").string());
@@ -256,12 +276,14 @@ void write_slam_run(const std::string& dir, const SlamExperiment& e, const RunOp
   d.commit();
 }
 
-void reproduce(const std::string& paper, const std::string& dir, const RunOptions& o) {
-  if (paper == "nus2024") return reproduce_nus2024(dir, o);
+void reproduce(const std::string& paper, const std::string& dir, const RunOptions& options) {
+  if (paper == "nus2024") return reproduce_nus2024(dir, options);
   if (paper != "cabanes2019")
     throw ConfigError(fmt::format("--paper {}: no such paper (did you mean '{}'?)", paper,
                                   closest(paper, {"cabanes2019", "nus2024"})));
   const fs::path src = COSIM_SOURCE_DIR;
+  const ReproductionSetup setup((src / "configs/experiments/cabanes2019.yaml").string(), options);
+  const RunOptions& o = setup.options;
   const std::string published_file = "configs/published/cabanes2019.yaml";
   const auto published = load_published((src / published_file).string());
   const Experiment e = load_experiment((src / "configs/experiments/cabanes2019.yaml").string());

@@ -11,6 +11,7 @@
 #include "sim/experiment.h"
 #include "sim/nus2024.h"
 #include "sim/offload.h"
+#include "sim/result_cache.h"
 
 namespace sim {
 
@@ -44,7 +45,8 @@ std::set<std::string> calibrated_figures(const std::vector<const Platform*>& pla
 std::string figures_table(const std::vector<Published>& published, const nlohmann::json& f,
                           const std::set<std::string>& calibrated, nlohmann::json& figures);
 
-// Runs the paper's experiments and writes figures.json + REPRODUCTION.md (+ each run).
+// Runs the paper's experiments and writes figures.json + REPRODUCTION.md (+ each run);
+// reproduce_options() (sim/result_cache.h) hold -j and --recompute.
 void reproduce(const std::string& paper, const std::string& dir, const RunOptions& o);
 
 }  // namespace sim

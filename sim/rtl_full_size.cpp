@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include "sim/experiment.h"
+#include "sim/hash.h"
+#include "sim/result_cache.h"
 
 namespace sim {
 using nlohmann::json;
@@ -58,7 +60,7 @@ std::vector<DirectivePairing> full_size_pairings(hls::EdtDirectives configured) 
 }
 
 json check_rtl_against_model(const std::vector<FullSizeGrids::Pick>& picks, const std::vector<DirectivePairing>& pairings,
-                             const EdtOffloadRun& run) {
+                             const EdtOffloadRun& run, const ResultCache* cache) {
   std::vector<std::function<json()>> jobs;
   for (const auto& p : picks)
     for (const auto& d : pairings)
@@ -72,7 +74,15 @@ json check_rtl_against_model(const std::vector<FullSizeGrids::Pick>& picks, cons
                                               hls::edt_build(rtl ? d.rtl : d.model)));
           }
         });
-  const std::vector<json> runs = in_children(jobs);
+  // The runs' inputs beside the experiment's: each grid (its place, size and cells) and
+  // each directive set.
+  ContentHash key;
+  for (const auto& p : picks)
+    key.add(fmt::format("{} {} {:a} {}x{}", p.index, p.chosen, p.pixel, p.grid.width, p.grid.height))
+        .add(std::string_view(reinterpret_cast<const char*>(p.grid.cells.data()), p.grid.cells.size()));
+  for (const auto& d : pairings)
+    key.add(fmt::format("{} {} / {} {}", d.rtl.unroll, d.rtl.merge, d.model.unroll, d.model.merge));
+  const std::vector<json> runs = in_children_cached(cache, "rtl-full-size", key.hex(), jobs);
   json rows = json::array();
   size_t k = 0;
   for (const auto& p : picks)
@@ -97,13 +107,14 @@ json check_rtl_against_model(const std::vector<FullSizeGrids::Pick>& picks, cons
   return rows;
 }
 
-RtlFullSizeResult rtl_full_size_check(const FullSizeGrids& grids, hls::EdtDirectives configured, const EdtOffloadRun& run, const std::function<void(const std::string&)>& say) {
+RtlFullSizeResult rtl_full_size_check(const FullSizeGrids& grids, hls::EdtDirectives configured, const EdtOffloadRun& run, const std::function<void(const std::string&)>& say,
+                                      const ResultCache* cache) {
   if (!grids.on()) return {};
   const auto picks = grids.picks();
   const auto pairings = full_size_pairings(configured);
   say(fmt::format("EDT at full size: {} grids x {} directive sets, Verilated kernel and IP model", picks.size(), pairings.size()));
   const auto t0 = std::chrono::steady_clock::now();
-  const json rows = check_rtl_against_model(picks, pairings, run);
+  const json rows = check_rtl_against_model(picks, pairings, run, cache);
   const double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   say(fmt::format("EDT at full size checked in {:.1f} s of host time", host_s));
   double largest = 0;

@@ -21,6 +21,8 @@
 
 namespace sim {
 
+class ResultCache;
+
 // accelerator.rtl_full_size in a SLAM experiment; absent, the check does not run.
 struct RtlFullSizeParams {
   int draws = 2;      // grids drawn beside the largest (issue 13: at least two)
@@ -90,8 +92,10 @@ using EdtOffloadRun = std::function<nlohmann::json(hls::EdtDirectives d, const s
 // row each (grid, size, directives, both cycle counts and offload times, the
 // difference). A difference over kRtlModelTolerance throws SimulationFault naming the
 // grid, the directives and both counts, in one line.
+// With a cache (a reproduction), the runs' answers are kept under the grids and directives.
 nlohmann::json check_rtl_against_model(const std::vector<FullSizeGrids::Pick>& picks,
-                                       const std::vector<DirectivePairing>& pairings, const EdtOffloadRun& run);
+                                       const std::vector<DirectivePairing>& pairings, const EdtOffloadRun& run,
+                                       const ResultCache* cache = nullptr);
 
 // The check as a SLAM run does it (nothing when the grids' check is off): summary holds
 // the rows, the largest difference, the seed, draws and grids offered; host the host
@@ -100,7 +104,8 @@ struct RtlFullSizeResult {
   nlohmann::json summary, host = nlohmann::json::object();
 };
 RtlFullSizeResult rtl_full_size_check(const FullSizeGrids& grids, hls::EdtDirectives configured, const EdtOffloadRun& run,
-                                      const std::function<void(const std::string&)>& say);
+                                      const std::function<void(const std::string&)>& say,
+                                      const ResultCache* cache = nullptr);
 
 // The check's table and sentence for REPRODUCTION.md and report.md; "" when it did not run.
 std::string rtl_full_size_section(const nlohmann::json& check);

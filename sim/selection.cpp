@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "sim/result_cache.h"
+
 namespace sim {
 using nlohmann::json;
 
@@ -55,7 +57,7 @@ std::vector<ReadingScore> select_readings(const Experiment& base, const std::vec
         return json{{"program_fault", x.what()}};
       }
     });
-  const std::vector<json> answers = in_children(jobs);
+  const std::vector<json> answers = in_children_cached(o.results, "model-selection", "", jobs);
   std::vector<ReadingScore> scores;
   for (size_t i = 0; i < readings.size(); ++i) {
     ReadingScore s;
