@@ -11,6 +11,7 @@
 #include <set>
 
 #include "sim/nus2024.h"
+#include "sim/result_cache.h"
 #include "sim/rtl_full_size.h"
 #include "tests/random_grid.h"
 
@@ -121,6 +122,28 @@ TEST(RtlFullSize, ModelAgreesWithTheRtlAndAPerturbedModelIsAFault) {
     EXPECT_TRUE(std::regex_search(m, std::regex(R"(model \(edt_u8_m\) is -\d+\.\d+ % off the Verilated kernel \(edt\) on grid 0 \(29 x 23\).*over the 0\.1 % allowed)")))
         << m;
   }
+}
+
+// In a reproduction the check's runs are cached under the grids and directives: the same
+// picks again are the same rows without a run; another grid runs.
+TEST(RtlFullSize, CachedUnderItsGridsAndDirectives) {
+  const fs::path dir = fs::temp_directory_path() / "cosim-rtl-full-size-cache";
+  fs::remove_all(dir);
+  const sim::SlamExperiment e = sim::load_slam_experiment("configs/experiments/nus2024.yaml");
+  const sim::ResultCache cache(dir, "inputs", false);
+  const std::vector<FullSizeGrids::Pick> picks{{0, "largest", 0.1, testing_support::random_grid(17, 13, 0.05, 5)}};
+  const auto pairings = sim::full_size_pairings({});
+  const json rows = sim::check_rtl_against_model(picks, pairings, sim::edt_offload_runner(e, "axi_dma"), &cache);
+  ASSERT_EQ(rows.size(), 2u);
+  const sim::EdtOffloadRun refuses = [](hls::EdtDirectives, const sw::BinaryGrid&, bool) -> json {
+    throw std::runtime_error("ran although cached");
+  };
+  EXPECT_EQ(sim::check_rtl_against_model(picks, pairings, refuses, &cache).dump(), rows.dump());
+  std::vector<FullSizeGrids::Pick> other = picks;
+  other[0].grid.cells[0] ^= 1;
+  EXPECT_THROW(sim::check_rtl_against_model(other, pairings, refuses, &cache), std::runtime_error);
+  EXPECT_THROW(sim::check_rtl_against_model(picks, {pairings[0]}, refuses, &cache), std::runtime_error);
+  fs::remove_all(dir);
 }
 
 // A small SLAM through `cosim run` with the check on: the largest of its grids and two

@@ -48,3 +48,24 @@ TEST(RtlFullSizeSlow, ReproductionGridsAgreeWithTheModel) {
   EXPECT_GT(rows[0]["cells"].get<uint64_t>(), 10u * 120u * 120u);
   EXPECT_NE(slurp(out / "report.md").find("## The EDT kernel's RTL at full size"), std::string::npos);
 }
+
+// The reproduction computed at -j2 into an empty cache, then with its full-size check
+// from the cache at -j1: the same bytes.
+TEST(RtlFullSizeSlow, ReproductionIsTheSameBytesWithTheCheckCachedAndAtAnyJ) {
+  const fs::path d = fs::temp_directory_path() / "cosim-rtl-full-size-cached";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  auto reproduce = [&](const std::string& name, const std::string& flags) {
+    const std::string cmd = "COSIM_CACHE_DIR=" + (d / "cache").string() + " " + COSIM_BINARY +
+                            " reproduce --paper nus2024 --out " + (d / name).string() + " " + flags + " 2>" +
+                            (d / (name + ".err")).string();
+    return WEXITSTATUS(std::system(cmd.c_str()));
+  };
+  ASSERT_EQ(reproduce("computed", "-j2"), 0) << slurp(d / "computed.err");
+  ASSERT_EQ(reproduce("cached", "-j1"), 0) << slurp(d / "cached.err");
+  EXPECT_NE(slurp(d / "cached.err").find("rtl-full-size: the cached result"), std::string::npos) << slurp(d / "cached.err");
+  for (const char* f : {"figures.json", "REPRODUCTION.md", "nus2024/summary.json", "nus2024/report.md"}) {
+    EXPECT_FALSE(slurp(d / "computed" / f).empty()) << f;
+    EXPECT_EQ(slurp(d / "cached" / f), slurp(d / "computed" / f)) << f;
+  }
+}
