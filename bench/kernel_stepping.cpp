@@ -1,8 +1,10 @@
 // Benchmark (not a test): the occupancy-grid kernel on the full Table I workload, stepped
 // (1) in a bare C++ loop and (2) inside the co-simulation's PL clock domain (SystemC
-// thread, 1000-cycle quantum, FIFO visibility checks), and the ratio of the two.
-// Issue 2 asks for (2) >= 80 % of (1). Each is the best of five runs, against noise from
-// other processes. Usage: bench_kernel_stepping [points]
+// thread, 1000-cycle quantum, FIFO visibility checks), and the ratio of the two. Issue 24
+// asks for (2) >= 95 % of (1) (issue 2 asked for 80 %). Five pairs of runs, each pair back
+// to back, and the median pair's ratio, against noise from other processes.
+// Usage: bench_kernel_stepping [points]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -40,10 +42,12 @@ extern "C" int sc_main(int argc, char** argv) {
   sp.points = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 205300;
   const auto cloud = sw::synthetic_scene(sp);
 
+  // The bare loop runs between the co-simulated runs, from the monitor thread while the
+  // simulation waits for it, so that each pair is measured under the same load of a
+  // shared machine; the ratio is the median pair's.
   constexpr int kRuns = 5;
-  double bare_s = 1e300;
   uint64_t c = 0;
-  for (int r = 0; r < kRuns; ++r) {
+  auto bare_run = [&] {
     auto bare = models::make_kernel("og");
     models::AxisFifo in("in", 1 << 30), out("out", 1 << 30);
     bare->bind_input(0, &in);
@@ -52,11 +56,12 @@ extern "C" int sc_main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     c = 0;
     while (out.pushed() < 120u * 120u || !bare->idle()) bare->cycle(c, c * 10000, 10000), ++c;
-    bare_s = std::min(bare_s, seconds_since(t0));
-  }
+    return seconds_since(t0);
+  };
 
   // The same kernel in the PL domain, given the workload five times over; a monitor
-  // process notes the host time at which each run ends.
+  // process notes the host time at which each run ends, runs the bare loop, and notes
+  // when the simulation resumes.
   auto k = models::make_kernel("og");
   models::AxisFifo in("in", 1 << 30), out("out", 1 << 30);
   k->bind_input(0, &in);
@@ -65,29 +70,37 @@ extern "C" int sc_main(int argc, char** argv) {
   models::PlDomain pl("pl", 100e6, 1000);
   pl.add_kernel(k.get());
   pl.watch_input(&in);
-  std::vector<std::chrono::steady_clock::time_point> ends;
+  std::vector<double> bare_s, cosim_s;
   models::FunctionThread monitor("monitor", [&] {
-    ends.push_back(std::chrono::steady_clock::now());
-    while (ends.size() <= size_t(kRuns)) {
+    auto resumed = std::chrono::steady_clock::now();
+    size_t noted = 0;
+    while (noted < size_t(kRuns)) {
       wait(pl.progress);
       size_t finished = 0;
       for (const auto& r : k->runs()) finished += r.cycles != 0;
-      while (ends.size() <= finished) ends.push_back(std::chrono::steady_clock::now());
+      while (noted < finished) {
+        cosim_s.push_back(seconds_since(resumed));
+        ++noted;
+        bare_s.push_back(bare_run());
+        resumed = std::chrono::steady_clock::now();
+      }
     }
     sc_core::sc_stop();
   });
   sc_core::sc_start();
-  double cosim_s = 1e300;
-  for (size_t i = 1; i < ends.size(); ++i)
-    cosim_s = std::min(cosim_s, std::chrono::duration<double>(ends[i] - ends[i - 1]).count());
   const uint64_t cosim_cycles = k->runs().empty() ? 0 : k->runs().front().cycles;
-
-  const double bare_rate = double(c) / bare_s, cosim_rate = double(cosim_cycles) / cosim_s;
-  std::printf("og kernel, %zu points\n", cloud.size());
-  std::printf("  bare C++ loop      : %llu cycles in %.3f s = %6.1f Mcycles/s\n",
-              (unsigned long long)c, bare_s, bare_rate / 1e6);
-  std::printf("  inside co-simulation: %llu cycles in %.3f s = %6.1f Mcycles/s\n",
-              (unsigned long long)cosim_cycles, cosim_s, cosim_rate / 1e6);
-  std::printf("  co-simulation / bare = %.0f %% (issue 2 asks for >= 80 %%)\n", 100 * cosim_rate / bare_rate);
+  std::vector<double> ratios;
+  for (size_t i = 0; i < cosim_s.size() && i < bare_s.size(); ++i) ratios.push_back(bare_s[i] / cosim_s[i]);
+  std::sort(ratios.begin(), ratios.end());
+  const double median_ratio = ratios.empty() ? 0 : ratios[ratios.size() / 2];
+  const double best_bare = *std::min_element(bare_s.begin(), bare_s.end());
+  const double best_cosim = *std::min_element(cosim_s.begin(), cosim_s.end());
+  std::printf("og kernel, %zu points, %d pairs of runs\n", cloud.size(), kRuns);
+  std::printf("  bare C++ loop      : %llu cycles, best %.3f s = %6.1f Mcycles/s\n", (unsigned long long)c, best_bare,
+              double(c) / best_bare / 1e6);
+  std::printf("  inside co-simulation: %llu cycles, best %.3f s = %6.1f Mcycles/s\n", (unsigned long long)cosim_cycles,
+              best_cosim, double(cosim_cycles) / best_cosim / 1e6);
+  std::printf("  co-simulation / bare = %.1f %% (median of the pairs; issue 24 asks for >= 95 %%)\n",
+              100 * median_ratio * double(cosim_cycles) / double(c));
   return 0;
 }
