@@ -4,7 +4,6 @@
 // a quantum ahead of SystemC time) never shows a beat before its time.
 #pragma once
 #include <cstdint>
-#include <deque>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -44,23 +43,26 @@ class AxisFifo {
   size_t depth() const { return depth_; }
   int width_bits() const { return width_bits_; }
   int beat_bytes() const { return width_bits_ / 8; }
-  bool full() const { return q_.size() >= depth_; }
-  bool empty() const { return q_.empty(); }
-  size_t size() const { return q_.size(); }
+  bool full() const { return count_ >= depth_; }
+  bool empty() const { return count_ == 0; }
+  size_t size() const { return count_; }
   // Head beat if one is visible at time now_ps.
   const Beat* head(uint64_t now_ps) const {
-    return (!q_.empty() && q_.front().visible_ps <= now_ps) ? &q_.front() : nullptr;
+    return (count_ != 0 && ring_[head_].visible_ps <= now_ps) ? &ring_[head_] : nullptr;
   }
-  const Beat& front() const { return q_.front(); }
-  const Beat& at(size_t i) const { return q_[i]; }  // i-th beat from the head, 0 the head
+  const Beat& front() const { return ring_[head_]; }
+  const Beat& at(size_t i) const { return ring_[(head_ + i) & (ring_.size() - 1)]; }  // i-th beat from the head, 0 the head
   void push(const Beat& b) {
-    q_.push_back(b);
+    if (count_ == ring_.size()) grow();
+    ring_[(head_ + count_) & (ring_.size() - 1)] = b;
+    ++count_;
     ++pushed_;
-    if (q_.size() > high_water_) high_water_ = q_.size();
+    if (count_ > high_water_) high_water_ = count_;
   }
   Beat pop() {
-    Beat b = q_.front();
-    q_.pop_front();
+    Beat b = std::move(ring_[head_]);
+    head_ = (head_ + 1) & (ring_.size() - 1);
+    --count_;
     ++popped_;
     return b;
   }
@@ -72,7 +74,17 @@ class AxisFifo {
   std::string name_;
   size_t depth_;
   int width_bits_;
-  std::deque<Beat> q_;
+  // The beats in a ring of a power-of-two size that doubles when full, rather than a
+  // std::deque, which allocates a block every ten beats (malloc and free were a tenth of
+  // the all-scans workers' host time): head_ the oldest, count_ of them.
+  void grow() {
+    std::vector<Beat> bigger(ring_.empty() ? 64 : 2 * ring_.size());
+    for (size_t i = 0; i < count_; ++i) bigger[i] = std::move(ring_[(head_ + i) & (ring_.size() - 1)]);
+    ring_.swap(bigger);
+    head_ = 0;
+  }
+  std::vector<Beat> ring_;
+  size_t head_ = 0, count_ = 0;
   uint64_t pushed_ = 0, popped_ = 0;
   size_t high_water_ = 0;
 };

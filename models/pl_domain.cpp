@@ -28,12 +28,16 @@ uint64_t PlDomain::output_pops() const {
 
 void PlDomain::run() {
   const auto now_ps = [] { return static_cast<uint64_t>(sc_core::sc_time_stamp().value()); };
+  // The next multiple of the quantum: kept, not divided for, on the per-cycle path.
+  uint64_t boundary = (cycle_ / quantum_ + 1) * quantum_;
   for (;;) {
     const uint64_t t = cycle_ * period_ps_;
     for (StreamKernel* k : kernels_) k->cycle(cycle_, t, period_ps_);
     ++cycle_;
     ++stepped_;
-    if (cycle_ % quantum_ != 0 && !frozen()) continue;
+    const bool at_boundary = cycle_ == boundary;  // cycle_ % quantum_ == 0
+    if (at_boundary) boundary += quantum_;
+    if (!at_boundary && !frozen()) continue;
     const uint64_t local = cycle_ * period_ps_;
     const uint64_t popped = output_pops();
     if (local > now_ps()) wait(sc_time(double(local - now_ps()), SC_PS));
@@ -67,6 +71,7 @@ void PlDomain::run() {
     if (next == UINT64_MAX) wait(fifo_changed);
     else if (next > now_ps()) wait(sc_time(double(next - now_ps()), SC_PS), fifo_changed);
     cycle_ = std::max(cycle_, (now_ps() + period_ps_ - 1) / period_ps_);
+    boundary = (cycle_ / quantum_ + 1) * quantum_;
   }
 }
 
