@@ -21,6 +21,7 @@ packages=(
   qemu-user            # runs it, and the mixes' instruction-counting plugin
   slurm-wlm munge      # sweep --backend slurm; its tests run a one-node cluster (scripts/slurm-local.sh)
   clang libclang-rt-dev  # libFuzzer, ASan, UBSan: scripts/fuzz.sh, scripts/test-sanitizers.sh
+  linux-perf           # perf record: the reproductions' profiles (docs/performance.md)
 )
 missing=()
 for p in "${packages[@]}"; do
