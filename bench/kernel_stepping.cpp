@@ -6,9 +6,11 @@
 // Usage: bench_kernel_stepping [points]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <functional>
 #include <vector>
 
@@ -100,7 +102,12 @@ extern "C" int sc_main(int argc, char** argv) {
               double(c) / best_bare / 1e6);
   std::printf("  inside co-simulation: %llu cycles, best %.3f s = %6.1f Mcycles/s\n", (unsigned long long)cosim_cycles,
               best_cosim, double(cosim_cycles) / best_cosim / 1e6);
-  std::printf("  co-simulation / bare = %.1f %% (median of the pairs; issue 24 asks for >= 95 %%)\n",
-              100 * median_ratio * double(cosim_cycles) / double(c));
+  std::string pairs;
+  for (size_t i = 0; i < cosim_s.size() && i < bare_s.size(); ++i)
+    pairs += (i ? ", " : "") + std::to_string(int(std::lround(100 * bare_s[i] / cosim_s[i]))) + " %";
+  std::printf("  co-simulation / bare = %.1f %% (median of the pairs %s; best against best %.1f %%; issue 24 asks "
+              "for >= 95 %%)\n",
+              100 * median_ratio * double(cosim_cycles) / double(c), pairs.c_str(),
+              100 * best_bare / best_cosim * double(cosim_cycles) / double(c));
   return 0;
 }

@@ -23,11 +23,11 @@ wall() {  # the wall seconds of the command
 }
 median3() { printf '%s\n' "$@" | sort -g | sed -n 2p; }
 for paper in cabanes2019 nus2024; do
-  computed=$(wall ./build/cosim reproduce --paper "$paper" --out "$out/$paper")
+  computed=$(wall ./build/cosim reproduce --paper "$paper" --out "$out/$paper-computed")
   hit=$(median3 "$(wall ./build/cosim reproduce --paper "$paper" --out "$out/$paper")" \
                 "$(wall ./build/cosim reproduce --paper "$paper" --out "$out/$paper")" \
                 "$(wall ./build/cosim reproduce --paper "$paper" --out "$out/$paper")")
-  per_cycle=$(python3 - "$out/$paper" "$paper" "$computed" <<'PY'
+  per_cycle=$(python3 - "$out/$paper-computed" "$paper" "$computed" <<'PY'
 import json, sys
 d, paper, wall = sys.argv[1], sys.argv[2], float(sys.argv[3])
 host = json.load(open(f"{d}/{paper}/host.json"))
@@ -39,7 +39,7 @@ else:
     s = json.load(open(f"{d}/{paper}/summary.json"))["accelerator"]["rtl_full_size"]
     cycles = s["rtl_cycles_stepped"]
     print(f"full-size check {1e9 * host['rtl_full_size_host_seconds'] / cycles:.0f} ns of host time per Verilated "
-          f"EDT cycle ({cycles} cycles, computed run); the computed reproduction {1e9 * wall / cycles:.0f} ns per such cycle")
+          f"EDT cycle ({cycles} cycles); the computed reproduction {1e9 * wall / cycles:.0f} ns per such cycle")
 PY
 )
   printf 'cosim reproduce --paper %s: computed %.1f s wall, cached %.1f s (median of 3): cached/computed %.2f; %s\n' \
