@@ -50,7 +50,8 @@ int sc_main(int argc, char** argv) {
   rep->add_option("--out", out, "output directory (figures.json, REPRODUCTION.md)")->required();
   rep->add_option("--paper", paper, "cabanes2019 (ZedBoard segmentation) or nus2024 (SLAM on the KV260)");
   rep->add_option("-j,--jobs", sim::reproduce_options().jobs,
-                  "worker processes at once (default: the machine's cores); the results are the same at any -j")
+                  "at most this many worker processes at once (default: every reading and run at once); the results are the "
+                  "same at any -j")
       ->check(CLI::Range(1, 256));
   rep->add_flag("--recompute", sim::reproduce_options().recompute,
                 "compute the cached parts again (the model-selection table, the full-size RTL check) and store them; "

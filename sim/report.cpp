@@ -9,7 +9,6 @@
 #include <map>
 #include <set>
 #include <fstream>
-#include <thread>
 
 #include <fmt/format.h>
 
@@ -208,7 +207,7 @@ struct ReproductionSetup {
                 if (say) fmt::print(stderr, "[cosim] {}\n", s);
               }),
         options(o) {
-    set_max_workers(reproduce_options().jobs > 0 ? reproduce_options().jobs : int(std::thread::hardware_concurrency()));
+    set_max_workers(reproduce_options().jobs);
     options.results = &cache;
   }
   ResultCache cache;

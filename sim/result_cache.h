@@ -26,7 +26,7 @@ std::string experiment_inputs_hash(const std::string& config);
 
 // `cosim reproduce`'s own options, set while its command line is parsed.
 struct ReproduceOptions {
-  int jobs = 0;            // -j: worker processes at once; 0, the machine's cores
+  int jobs = 0;            // -j: worker processes at once; 0, every job at once
   bool recompute = false;  // --recompute: compute every cached part again (and store it)
 };
 ReproduceOptions& reproduce_options();
