@@ -100,6 +100,13 @@ int sc_main(int argc, char** argv) {
                   "nus2024 (SLAM on the KV260)")
       ->required();
   rep->add_option("--out", out, "output directory (figures.json, REPRODUCTION.md, a folder per run)")->required();
+  rep->add_option("-j,--jobs", sim::reproduce_options().jobs,
+                  "at most this many worker processes at once (default: every reading and run at once); the results are the "
+                  "same at any -j")
+      ->check(CLI::Range(1, 256));
+  rep->add_flag("--recompute", sim::reproduce_options().recompute,
+                "compute the cached parts again (the model-selection table, the full-size RTL check) and store them; "
+                "the cache is $COSIM_CACHE_DIR, else $XDG_CACHE_HOME/cosim, else ~/.cache/cosim");
   rep->footer(footer("cosim reproduce nus2024 --out out/nus2024"));
   sim::LidarServerOptions lidar;
   auto* srv = app.add_subcommand("lidar-server", "serve LIDAR scans over HTTP, as the NUS document's simulator does");

@@ -11,6 +11,7 @@
 #include "sim/plots.h"
 #include "sim/provenance.h"
 #include "sim/resources.h"
+#include "sim/result_cache.h"
 #include "sim/workers.h"
 
 namespace sim {
@@ -316,14 +317,30 @@ std::string Reproduction::figures_table() {
   return md;
 }
 
+RunOptions Reproduction::options_for(const std::string& name) const {
+  RunOptions o = options_;
+  const auto c = caches_.find(name);
+  if (c != caches_.end()) o.results = c->second.get();
+  return o;
+}
+
 void Reproduction::write(const std::string& out, const RunOptions& o) {
   options_ = o;
+  set_max_workers(reproduce_options().jobs);
+  // Each run's slow, rarely changed parts (a table over readings, an RTL check) are
+  // cached under what that run's results depend on (sim/result_cache.h).
+  for (const auto& run : runs_)
+    caches_[run.name] = std::make_unique<ResultCache>(
+        result_cache_dir(), experiment_inputs_hash(run.config), reproduce_options().recompute,
+        [say = o.progress || o.progress_lines](const std::string& s) {
+          if (say) fmt::print(stderr, "[cosim] {}\n", s);
+        });
   StagedDir d(out);
   out_ = d.path().string();
   for (auto& run : runs_) {
     const fs::path run_dir = d.path() / run.name;
     fs::create_directories(run_dir);
-    RunOptions ro = o;
+    RunOptions ro = options_for(run.name);
     ro.image_dir = run_dir.string();
     const Application& app = *run.app;
     // SystemC elaborates one design a process: each run in a child of its own.

@@ -19,6 +19,7 @@
 #include "sim/application.h"
 #include "sim/config.h"
 #include "sim/experiment.h"
+#include "sim/result_cache.h"
 
 namespace sim {
 
@@ -89,6 +90,8 @@ class Reproduction {
   // variant of that run): null when the figure is not reported by a run, or not in it.
   std::optional<double> figure_in(const std::string& id, const nlohmann::json& summary) const;
   const RunOptions& options() const { return options_; }
+  // The options a section runs more of a run's kind with: with that run's result cache.
+  RunOptions options_for(const std::string& run) const;
   // Where the sections may write files beside REPRODUCTION.md (while write() runs).
   const std::string& out_dir() const { return out_; }
 
@@ -113,6 +116,7 @@ class Reproduction {
   std::set<std::string> calibrated_;
   std::vector<SectionWriter> sections_;
   RunOptions options_;
+  std::map<std::string, std::unique_ptr<ResultCache>> caches_;
 };
 
 // The folder of a shipped reproduction by name (examples/NAME), or DIR itself.

@@ -16,7 +16,7 @@ const RegisterReproductionSection model_selection{
          p.fail(p.node()["run"], "run", fmt::format("'{}' is no segmentation run of this reproduction", run));
        return [run](Reproduction& r) {
          const Experiment base = load_experiment(r.run(run).config);
-         return selection_section(base, r, select_readings(base, r, r.options()));
+         return selection_section(base, r, select_readings(base, r, r.options_for(run)));
        };
      }}};
 
