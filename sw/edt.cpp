@@ -154,30 +154,10 @@ DistanceMap edt_exact(const BinaryGrid& g, float max_dist, LoopCounts* ops) {
 
 DistanceMap edt_bounded_counted(const BinaryGrid& g, int32_t max_dist, LoopCounts* ops) {
   DistanceMap d = empty_like(g);
-  // The same scan as the row-by-row search it replaces, in the same order (so the same
-  // hits, roots and distances), faster: the occupied cells' columns in one array, row
-  // after row, with before[j * (width + 1) + i] the index of row j's first one at or past
-  // column i, so a window row's cells are a slice found with no search; and a
-  // summed-area table, area[(y + 1) * (width + 1) + x + 1] the occupied cells up to
-  // (x, y), so a window with none (no hits, no roots, the limit) is not scanned at all.
-  const size_t stride = size_t(g.width) + 1;
-  std::vector<uint32_t> before(size_t(g.height) * stride), area(stride * (size_t(g.height) + 1), 0);
-  std::vector<int32_t> xs;
-  for (int32_t y = 0; y < g.height; ++y) {
-    uint32_t* b = &before[size_t(y) * stride];
-    const uint32_t* above = &area[size_t(y) * stride];
-    uint32_t* here = &area[size_t(y + 1) * stride];
-    uint32_t in_row = 0;
-    for (int32_t x = 0; x < g.width; ++x) {
-      b[x] = uint32_t(xs.size());
-      if (g.at(x, y)) {
-        xs.push_back(x);
-        ++in_row;
-      }
-      here[x + 1] = above[x + 1] + in_row;
-    }
-    b[g.width] = uint32_t(xs.size());
-  }
+  std::vector<std::vector<int32_t>> occupied(size_t(g.height));
+  for (int32_t y = 0; y < g.height; ++y)
+    for (int32_t x = 0; x < g.width; ++x)
+      if (g.at(x, y)) occupied[size_t(y)].push_back(x);
   uint64_t cells = 0, free = 0, rows = 0, pairs = 0, hits = 0, roots = 0;
   const float limit = float(max_dist);
   for (int32_t y = 0; y < g.height; ++y)
@@ -190,17 +170,11 @@ DistanceMap edt_bounded_counted(const BinaryGrid& g, int32_t max_dist, LoopCount
       const int32_t i0 = std::max(0, x - max_dist), i1 = std::min(g.width - 1, x + max_dist);
       rows += uint64_t(j1 - j0 + 1);
       pairs += uint64_t(j1 - j0 + 1) * uint64_t(i1 - i0 + 1);
-      const uint32_t in_window = area[size_t(j1 + 1) * stride + size_t(i1 + 1)] - area[size_t(j0) * stride + size_t(i1 + 1)] -
-                                 area[size_t(j1 + 1) * stride + size_t(i0)] + area[size_t(j0) * stride + size_t(i0)];
-      if (in_window == 0) {
-        d.cells[size_t(y) * size_t(g.width) + size_t(x)] = min_dist;
-        continue;
-      }
       for (int32_t j = j0; j <= j1; ++j) {
-        const uint32_t* b = &before[size_t(j) * stride];
-        for (uint32_t k = b[i0], end = b[i1 + 1]; k < end; ++k) {
+        const auto& row = occupied[size_t(j)];
+        for (auto it = std::lower_bound(row.begin(), row.end(), i0); it != row.end() && *it <= i1; ++it) {
           ++hits;
-          const int32_t dx = x - xs[k], dy = y - j, squared = dx * dx + dy * dy;
+          const int32_t dx = x - *it, dy = y - j, squared = dx * dx + dy * dy;
           if (float(squared) < min_dist * min_dist) {
             min_dist = std::sqrt(float(squared));
             ++roots;

@@ -11,16 +11,6 @@
 namespace sw {
 namespace {
 
-// std::lround, inline: the scan matcher's innermost step, where the library call was a
-// tenth of the SLAM's host time. The same value for every finite input: v - trunc(v) is
-// exact, and past 2^52 every double is an integer.
-inline long round_half_away(double v) {
-  if (!(std::abs(v) < 0x1p52)) return std::lround(v);
-  const long i = long(v);
-  const double rest = v - double(i);
-  return i + long(rest >= 0.5) - long(rest <= -0.5);  // no branch: the rest's side is a coin toss
-}
-
 // b in a's frame, as DiffPose.m: the world-frame difference, the angle wrapped.
 Pose2 diff_pose(const Pose2& a, const Pose2& b) { return {b.x - a.x, b.y - a.y, wrap_angle(b.theta - a.theta)}; }
 
@@ -161,7 +151,7 @@ Pose2 Slam::match(const LocalGrid& g, const std::vector<Point2>& scan, Pose2 pos
           hits.clear();
           for (const auto& q : pixel_scan) {
             const Eigen::Vector2d cell = rotation * q + offset;
-            const auto ix = int32_t(round_half_away(cell.x())), iy = int32_t(round_half_away(cell.y()));
+            const auto ix = int32_t(std::lround(cell.x())), iy = int32_t(std::lround(cell.y()));
             // A beam that lands off the grid scores as one far from every map point.
             // (FastMatch.m scores it 0, as if it hit a wall: the hill-climb then gains by
             // pushing what the scan sees beyond the local map off the grid, and on the
