@@ -27,8 +27,16 @@ add_compile_definitions(FMT_HEADER_ONLY)
 include_directories(${top} ${shim})
 add_link_options(-static)
 
+file(CREATE_LINK /usr/include/libsvm ${shim}/libsvm SYMBOLIC)
 file(GLOB sw_sources CONFIGURE_DEPENDS ${top}/sw/*.cpp)
-add_library(sw STATIC ${sw_sources})
+# LIBSVM for the recognition's svm_predict: Debian's libsvm-dev holds the host's build
+# only, so its svm.cpp is compiled here from the same version's Debian source package,
+# which scripts/setup.sh fetches (apt-get source) into build/third_party/libsvm/.
+set(COSIM_LIBSVM_SOURCE ${top}/build/third_party/libsvm/svm.cpp CACHE FILEPATH "LIBSVM's svm.cpp (Debian source)")
+if(NOT EXISTS ${COSIM_LIBSVM_SOURCE})
+  message(FATAL_ERROR "no ${COSIM_LIBSVM_SOURCE}: scripts/setup.sh fetches LIBSVM's Debian source")
+endif()
+add_library(sw STATIC ${sw_sources} ${COSIM_LIBSVM_SOURCE})
 
 set(gtest_root /usr/src/googletest/googletest)
 add_library(gtest_cross STATIC ${gtest_root}/src/gtest-all.cc ${gtest_root}/src/gtest_main.cc)

@@ -4,13 +4,16 @@
 // build on the same input, printing the loops' iteration counts for that region. The
 // fitter (mix_fit) solves instructions = sum(iterations x per-iteration mix) per group.
 // Workloads vary the loops' ratios so that each group's system has a unique solution.
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
+#include <libsvm/svm.h>
 
 #include "sw/accelerated.h"
 #include "sw/axi_dma_driver.h"
@@ -19,6 +22,7 @@
 #include "sw/edt_offload.h"
 #include "sw/esp32_exchange.h"
 #include "sw/museum.h"
+#include "sw/recognition.h"
 #include "sw/segmentation.h"
 #include "sw/slam.h"
 
@@ -357,6 +361,94 @@ void esp32() {
   }
 }
 
+// Assignments to `boxes` of `slots` boxes, each with 1 .. 2 x `per_box` points.
+std::vector<sw::HwBox> boxed(uint32_t slots, uint32_t boxes, uint32_t per_box, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> u(-2, 2);
+  std::vector<sw::HwBox> out;
+  for (uint32_t b = 0; b < boxes; ++b) {
+    const uint32_t id = uint32_t((uint64_t(b) * slots) / boxes), n = 1 + uint32_t(rng() % (2 * per_box));
+    for (uint32_t i = 0; i < n; ++i) out.push_back({{u(rng), u(rng), u(rng) - 1}, id});
+  }
+  // Box slicing hands them over point by point, not box by box.
+  std::shuffle(out.begin(), out.end(), rng);
+  return out;
+}
+
+void quiet(const char*) {}
+
+// A model of `features` features and `classes` classes trained on `samples` random
+// vectors with random labels, so that most become support vectors.
+std::shared_ptr<sw::SvmClassifier> random_model(int features, int classes, int samples, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto nodes = std::make_shared<std::vector<std::vector<svm_node>>>();
+  auto rows = std::make_shared<std::vector<svm_node*>>();
+  auto y = std::make_shared<std::vector<double>>();
+  for (int i = 0; i < samples; ++i) {
+    std::vector<svm_node> r(size_t(features) + 1);
+    for (int j = 0; j < features; ++j) r[size_t(j)] = {j + 1, u(rng)};
+    r[size_t(features)].index = -1;
+    nodes->push_back(std::move(r));
+    y->push_back(double(i % classes));
+  }
+  for (auto& r : *nodes) rows->push_back(r.data());
+  svm_parameter p{};
+  p.svm_type = C_SVC;
+  p.kernel_type = RBF;
+  p.gamma = 1.0 / features;
+  p.C = 1;
+  p.cache_size = 10;
+  p.eps = 1e-3;
+  p.shrinking = 1;
+  svm_problem prob{samples, y->data(), rows->data()};
+  svm_set_print_string_function(quiet);
+  svm_model* m = svm_train(&prob, &p);
+  sw::FeatureScaling s;
+  s.min.assign(size_t(features), -50);
+  s.max.assign(size_t(features), 50);
+  return std::make_shared<sw::SvmClassifier>(
+      std::shared_ptr<svm_model>(m, [nodes, rows, y](svm_model* q) { svm_free_and_destroy_model(&q); }), s,
+      size_t(features));
+}
+
+void recognition() {
+  const struct { uint32_t slots, boxes, per_box; } gathers[] = {
+      {100, 40, 5}, {1600, 200, 3}, {400, 400, 2}, {1600, 30, 40}, {900, 300, 10}, {2500, 100, 1}};
+  uint64_t seed = 11;
+  for (const auto& g : gathers) {
+    const auto a = boxed(g.slots, g.boxes, g.per_box, seed++);
+    measure("rec.group", "rec.group.", [&](sw::LoopCounts* ops) {
+      auto pt = [&](size_t i) { return a[i].point; };
+      auto bx = [&](size_t i) { return a[i].box; };
+      sw::NoTally none;
+      const auto b = ops ? sw::gather_boxes(a.size(), g.slots, pt, bx, *ops) : sw::gather_boxes(a.size(), g.slots, pt, bx, none);
+      cosim_mix_sink = b.boxes();
+    });
+  }
+  const struct { int features, classes, samples; } models[] = {{3, 2, 40}, {6, 3, 80}, {11, 4, 120}, {11, 2, 60}, {3, 4, 100}};
+  // Boxes all classified, few of them, and between: the visit apart from the prediction.
+  const struct { uint32_t boxes, per_box, min_points; } clouds[] = {{30, 5, 1}, {60, 20, 30}, {40, 4, 5}};
+  for (const auto& m : models) {
+    const auto svm = random_model(m.features, m.classes, m.samples, seed++);
+    sw::RecognitionParams p;
+    for (int j = 0; j < m.features; ++j) p.features.push_back(sw::Feature(j));
+    for (const auto& c : clouds) {
+      const auto a = boxed(c.boxes * 4, c.boxes, c.per_box, seed++);
+      sw::NoTally none;
+      const sw::BoxedPoints b = sw::gather_boxes(
+          a.size(), c.boxes * 4, [&](size_t i) { return a[i].point; }, [&](size_t i) { return a[i].box; }, none);
+      p.min_points = c.min_points;
+      measure("rec.stage", "rec.stage.", [&](sw::LoopCounts* ops) {
+        const auto r = sw::recognize(b, *svm, p, ops);
+        int sum = 0;
+        for (const auto& x : r) sum += x.label;
+        cosim_mix_sink = uint64_t(sum);
+      });
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -367,5 +459,6 @@ int main(int argc, char** argv) {
   if (only.empty() || only == "xillybus") xillybus();
   if (only.empty() || only == "drivers") drivers();
   if (only.empty() || only == "esp32") esp32();
+  if (only.empty() || only == "rec") recognition();
   return 0;
 }

@@ -20,6 +20,8 @@ header=$work/qemu/include/qemu/qemu-plugin.h
 mkdir -p "$work/inc" "$out"
 ln -sfn /usr/include/fmt "$work/inc/fmt"   # headers only: the cross builds take fmt header-only
 ln -sfn /usr/include/eigen3/Eigen "$work/inc/Eigen"
+ln -sfn /usr/include/libsvm "$work/inc/libsvm"   # the recognition's LIBSVM: its header, and
+[ -f build/third_party/libsvm/svm.cpp ] || scripts/setup.sh >/dev/null   # svm.cpp from Debian's source
 gcc -shared -fPIC -O2 -Wall -I"$(dirname "$header")" measure/mix_plugin.c -o "$work/mix_plugin.so"
 
 # name: compiler, flags, QEMU, plugin arch, target description
@@ -44,7 +46,7 @@ for t in "${tables[@]}"; do
   dir=$work/$t
   mkdir -p "$dir"
   flags="${opt[$t]}"
-  printf '%s\n' sw/*.cpp measure/mix_probe.cpp |
+  printf '%s\n' sw/*.cpp measure/mix_probe.cpp build/third_party/libsvm/svm.cpp |
     xargs -P "$(nproc)" -I{} sh -c "$launcher ${cxx[$t]} $common $flags -c $root/{} -o $dir/\$(basename {} .cpp).o"
   ${cxx[$t]} -static -o "$dir/probe" "$dir"/*.o
   nm "$dir/probe" > "$dir/nm.txt"

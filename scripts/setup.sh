@@ -8,6 +8,7 @@ packages=(
   verilator            # RTL -> C++ models of the kernels
   libsystemc-dev       # SystemC 2.3.4 with TLM (built for C++17)
   libeigen3-dev libgtest-dev libfmt-dev libyaml-cpp-dev
+  libsvm-dev           # LIBSVM: the recognition's training (host) and svm_predict
   libcli11-dev         # command line
   nlohmann-json3-dev   # summary.json / figures.json
   libstb-dev           # stb_image_write: the SLAM map and trajectory as PNG
@@ -54,5 +55,22 @@ if [ ! -f "$header" ]; then
   mkdir -p "$(dirname "$header")"
   tar -xJf "$src"/qemu_*.orig.tar.xz -C "$src" --wildcards '*/include/qemu/qemu-plugin.h'
   cp "$src"/qemu-*/include/qemu/qemu-plugin.h "$header"
+  rm -rf "$src"
+fi
+
+# LIBSVM's svm.cpp for the ARM builds of sw/ (Debian's libsvm-dev is the host's only):
+# from the source package of the installed libsvm-dev, by the same deb-src entry. Only the
+# upstream tarball is needed; the mirror may lack the Debian one, so apt-get's status is
+# not the test, the tarball is.
+libsvm=build/third_party/libsvm/svm.cpp
+if [ ! -f "$libsvm" ]; then
+  version=$(dpkg-query -W -f='${source:Version}' libsvm-dev)
+  src=$(mktemp -d)
+  (cd "$src" && apt-get source --download-only -qq "libsvm=$version" >/dev/null 2>&1) || true
+  orig=$(ls "$src"/libsvm_*.orig.tar.* 2>/dev/null | head -1)
+  [ -n "$orig" ] || { echo "setup.sh: apt-get source libsvm=$version gave no upstream tarball" >&2; exit 1; }
+  mkdir -p "$(dirname "$libsvm")"
+  tar -xf "$orig" -C "$src" --wildcards '*/svm.cpp' '*/svm.h' '*/COPYRIGHT'
+  cp "$src"/libsvm-*/svm.cpp "$src"/libsvm-*/svm.h "$src"/libsvm-*/COPYRIGHT "$(dirname "$libsvm")"/
   rm -rf "$src"
 fi

@@ -80,7 +80,19 @@ namespace sw {
   X(esp_scan_byte, "esp32.scan_byte")           /* ESP32 HTTP client: a byte scanned */  \
   X(esp_copy_byte, "esp32.copy_byte")                                                    \
   X(esp_digit, "esp32.digit")                                                            \
-  X(esp_value_done, "esp32.value_done")
+  X(esp_value_done, "esp32.value_done")                                                  \
+  X(rec_group_call, "rec.group.call")           /* boxes gathered from the assignments */ \
+  X(rec_group_assign, "rec.group.assign")       /* an assignment: counted, then placed */ \
+  X(rec_group_slot, "rec.group.slot")           /* a box of the slicing's grid */        \
+  X(rec_group_box, "rec.group.box")             /* ...that holds a point */              \
+  X(rec_stage_box, "rec.stage.box")             /* recognition: a box visited */         \
+  X(rec_stage_classified, "rec.stage.classified") /* ...with min_points: features, svm_predict */ \
+  X(rec_stage_point, "rec.stage.point")         /* a point into the box's moments */     \
+  X(rec_stage_feature, "rec.stage.feature")     /* a feature scaled into a LIBSVM node */ \
+  X(rec_stage_sv, "rec.stage.sv")               /* an RBF kernel value: a support vector */ \
+  X(rec_stage_sv_term, "rec.stage.sv_term")     /* ...a feature of it (sv x features) */ \
+  X(rec_stage_coef, "rec.stage.coef")           /* a coefficient of a pairwise decision */ \
+  X(rec_stage_pair, "rec.stage.pair")           /* a one-against-one decision and vote */
 
 enum class Loop : uint8_t {
 #define SW_LOOP_ENUM(name, key) name,
