@@ -215,6 +215,22 @@ std::string Section::choice(const std::string& key, const std::vector<std::strin
   return v;
 }
 
+std::vector<std::string> Section::choices(const std::string& key, const std::vector<std::string>& allowed) {
+  const YAML::Node n = get(key, true);
+  if (!n.IsSequence() || n.size() == 0) fail(n, key, "expected a list, like [" + allowed.front() + ", ...]");
+  std::vector<std::string> out;
+  for (const auto& v : n) {
+    if (!v.IsScalar()) fail(v, key, "expected a name, got a mapping or list");
+    if (std::find(allowed.begin(), allowed.end(), v.Scalar()) == allowed.end())
+      fail(v, key, fmt::format("'{}' is unknown (did you mean '{}'?)", v.Scalar(),
+                               closest(v.Scalar(), {allowed.begin(), allowed.end()})));
+    if (std::find(out.begin(), out.end(), v.Scalar()) != out.end())
+      fail(v, key, fmt::format("'{}' is listed twice", v.Scalar()));
+    out.push_back(v.Scalar());
+  }
+  return out;
+}
+
 Param Section::param(const std::string& key, double lo, double hi) {
   YAML::Node n = get(key, true);
   Param p;

@@ -85,6 +85,9 @@ class Section {
   Param param(const std::string& key, double lo, double hi);
   // A parameter counting whole things (bits, words, bytes): 32.5 is refused, not taken as 32.
   Param integer_param(const std::string& key, int64_t lo, int64_t hi);
+  // A list of distinct names, each one of `allowed` (an unknown one is refused at its
+  // entry, with the closest allowed name).
+  std::vector<std::string> choices(const std::string& key, const std::vector<std::string>& allowed);
   Section section(const std::string& key);
   bool has(const std::string& key) const;
   // Errors on every key of this mapping that no reader asked for.

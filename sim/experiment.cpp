@@ -22,6 +22,7 @@
 #include "sim/mixes.h"
 #include "sw/accelerated.h"
 #include "sim/progress.h"
+#include "sw/recognition.h"
 #include "sw/fixed_point.h"
 
 namespace sim {
@@ -185,7 +186,7 @@ std::string platform_file(Section& root) {
   return at.string();
 }
 
-Experiment load_experiment(const std::string& file, const TreeSource* source) {
+Experiment load_experiment(const std::string& file, const TreeSource* source, bool load_model) {
   Experiment e;
   e.file = file;
   Section root = Section::load(file, &e.params, source);
@@ -262,6 +263,7 @@ Experiment load_experiment(const std::string& file, const TreeSource* source) {
     e.og_to_pf_depth = static_cast<size_t>(i.integer("og_to_pf_fifo_depth", 2, 1 << 20, 1024));
     i.finish();
   }
+  if (root.has("recognition")) e.recognition = load_recognition(root.section("recognition"), load_model);
   if (root.has("simulation")) {
     Section s = root.section("simulation");
     e.quantum_cycles = static_cast<uint64_t>(s.integer("quantum_cycles", 1, 1000000, 1000));
@@ -400,6 +402,23 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
   const uint64_t sw_seg_ps = parallel_ps(cpu, seg_ops);
   const uint64_t sw_bs_ps = cpu.picoseconds(bs_ops);
 
+  // Recognition after box slicing, on one A9 core: the same code on the boxes either
+  // pipeline gives, charged by the cost model on what it counted.
+  const uint32_t box_slots = uint32_t(sw::boxes_along(e.seg.width, e.seg.box_w, e.seg.step)) *
+                             uint32_t(sw::boxes_along(e.seg.height, e.seg.box_h, e.seg.step));
+  auto recognize = [&](const sw::PointCloud& in, const std::vector<sw::BoxAssignment>& a, sw::LoopCounts& ops) {
+    const sw::BoxedPoints b = sw::gather_boxes(
+        a.size(), box_slots, [&](size_t i) { return in[a[i].point]; }, [&](size_t i) { return a[i].box; }, ops);
+    return sw::recognize(b, *e.recognition->classifier, e.recognition->params, &ops);
+  };
+  std::vector<sw::RecognizedBox> sw_rec, hw_rec;
+  uint64_t sw_rec_ps = 0, hw_rec_ps = 0;
+  if (e.recognition) {
+    sw::LoopCounts ops;
+    sw_rec = recognize(bs_in, boxes, ops);
+    sw_rec_ps = cpu.picoseconds(ops);
+  }
+
   // --- the accelerated system, co-simulated ----------------------------------------------
   say("co-simulation");
   const double clk = e.platform.pl_clock_hz;
@@ -452,6 +471,19 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
       const sw::PointCloud& next = e.box_slicing_input == "all" ? cloud : hw_kept;
       if (e.map_box_slicing == "hw") hw.boxes = sw::slice_on_fpga(bus, next, e.seg, e.chunk_bytes, files, program);
       else in_software("bs.start", "bs.done", sw_bs_ps, sw_stage_ps[1]);
+      if (e.recognition) {
+        sw::LoopCounts ops;
+        if (e.map_box_slicing == "hw") {
+          const sw::BoxedPoints b = sw::gather_boxes(
+              hw.boxes.size(), box_slots, [&](size_t i) { return hw.boxes[i].point; },
+              [&](size_t i) { return hw.boxes[i].box; }, ops);
+          hw_rec = sw::recognize(b, *e.recognition->classifier, e.recognition->params, &ops);
+        } else {
+          hw_rec = recognize(next, sw::slice_boxes(next, e.seg), ops);
+        }
+        uint64_t ps = cpu.picoseconds(ops);
+        in_software("rec.start", "rec.done", ps, hw_rec_ps);
+      }
       hw.finished = true;
     } catch (const std::exception& ex) {
       hw.error = ex.what();
@@ -546,6 +578,12 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
   const uint64_t hw_bs = mark["bs.done"] - mark["bs.start"];
 
   const uint64_t sw_total = sw_seg_ps + sw_bs_ps, hw_total = hw_og + hw_pf + hw_bs;
+  auto same_classes = [](const std::vector<sw::RecognizedBox>& a, const std::vector<sw::RecognizedBox>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (a[i].box != b[i].box || a[i].points != b[i].points || a[i].label != b[i].label) return false;
+    return true;
+  };
   // Occupied cells hold a point (the active ones are those of them whose heights span more
   // than the threshold); distinct boxes are those a point was assigned to.
   std::set<size_t> occupied;
@@ -585,6 +623,36 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
                          {"pf_point_dropped", S.pf_point_dropped}, {"bs_point", S.bs_point},
                          {"bs_assign", S.bs_assign}};
   s["kernels"] = kernels;
+  if (e.recognition) {
+    const RecognitionConfig& r = *e.recognition;
+    s["figures"]["sw.recognition_ms"] = ms(sw_rec_ps);
+    s["figures"]["hw.recognition_ms"] = ms(hw_rec_ps);
+    s["figures"]["sw.total_with_recognition_ms"] = ms(sw_total + sw_rec_ps);
+    s["figures"]["hw.total_with_recognition_ms"] = ms(hw_total + hw_rec_ps);
+    json counts = json::object(), list = json::array();
+    for (const auto& c : r.classes) counts[c] = 0;
+    uint64_t classified = 0;
+    for (const auto& b : hw_rec) {
+      if (b.label >= 0) {
+        counts[r.classes[size_t(b.label)]] = counts[r.classes[size_t(b.label)]].get<uint64_t>() + 1;
+        ++classified;
+      }
+      list.push_back({b.box, b.points, b.label});
+    }
+    s["recognition"] = {{"model", fs::path(r.model_file).filename().string()},
+                        {"support_vectors", r.classifier->support_vectors()},
+                        {"classes", r.classes},
+                        {"features", r.feature_names},
+                        {"min_points", r.params.min_points},
+                        {"boxes", hw_rec.size()},
+                        {"classified", classified},
+                        {"per_class", counts},
+                        {"boxes_per_row", sw::boxes_along(e.seg.width, e.seg.box_w, e.seg.step)},
+                        {"box_width_m", e.seg.box_w}, {"box_height_m", e.seg.box_h}, {"step_m", e.seg.step},
+                        {"width_m", e.seg.width}, {"height_m", e.seg.height},
+                        // [box id, points, class index or -1], from the accelerated pipeline
+                        {"box_classes", list}};
+  }
   const double bus_bw = e.platform.xillybus.bandwidth_bytes_per_s;
   // A stage's time against what bounds it: the kernel computing (its cycles not stalled
   // on a FIFO), the rest of the stage (the kernel waiting for the program and the bus,
@@ -613,6 +681,7 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
               {"register_writes", bus.register_writes()},
               {"read_sleep_ms", ms(bus.read_sleep_ps())}};
   s["checks"] = {{"kept_points_match_software", kept_match}, {"boxes_match_software", boxes_match}};
+  if (e.recognition) s["checks"]["classes_match_software"] = same_classes(sw_rec, hw_rec);
   if (!accuracy.is_null()) s["accuracy"] = accuracy;
   s["simulated_s"] = double(end_ps) / 1e12;
   json calibrated = json::array();

@@ -3,6 +3,7 @@
 // model, and the co-simulation of the accelerated system.
 #pragma once
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "models/ps_mmio.h"
 #include "models/xillybus.h"
 #include "sim/config.h"
+#include "sim/recognition_config.h"
 #include "sw/pointcloud.h"
 #include "sw/segmentation.h"
 
@@ -66,6 +68,7 @@ struct Experiment {
   uint64_t quantum_cycles = 1000;
   double time_limit_s = 100;
   std::vector<Param> params;  // experiment-level calibrations, if any
+  std::optional<RecognitionConfig> recognition;  // after box slicing, on the PS; none: the paper's pipeline
 };
 
 // source: where the trees come from (a sweep's point); nullptr reads the files.
@@ -75,7 +78,8 @@ Platform load_platform(const std::string& file, const TreeSource* source = nullp
 std::string platform_file(Section& root);
 // An experiment's axis_fifo section: the AXI4-Stream FIFO core's build options (PG080).
 models::AxisFifoIpParams load_axis_fifo(Section s, double stream_clock_hz);
-Experiment load_experiment(const std::string& file, const TreeSource* source = nullptr);
+// load_model = false leaves a recognition's model unread (training writes it).
+Experiment load_experiment(const std::string& file, const TreeSource* source = nullptr, bool load_model = true);
 
 struct RunOptions {
   std::string trace_path;       // empty: no waves

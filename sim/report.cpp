@@ -14,6 +14,7 @@
 
 #include "sim/desktop_builds.h"
 #include "sim/figure9.h"
+#include "sim/recognition_report.h"
 #include "sim/files.h"
 #include "sim/resources.h"
 #include "sim/rtl_full_size.h"
@@ -62,6 +63,7 @@ std::string run_report(const Experiment& e, const json& s) {
   r += fmt::format("\nOutputs equal the software's: kept points {}, boxes {}.\n",
                    s["checks"]["kept_points_match_software"].get<bool>() ? "yes" : "NO",
                    s["checks"]["boxes_match_software"].get<bool>() ? "yes" : "NO");
+  if (s.contains("recognition")) r += recognition_report(s);
   r += "\n## Calibrated parameters\n\n";
   if (s["calibrated_parameters"].empty()) r += "None.\n";
   for (const auto& c : s["calibrated_parameters"])
@@ -77,6 +79,7 @@ void write_run(const std::string& dir, const Experiment& e, const RunResult& r) 
   write_text(d.path() / "summary.json", r.summary.dump(2) + "\n");
   write_text(d.path() / "host.json", r.host.dump(2) + "\n");
   write_text(d.path() / "report.md", run_report(e, r.summary));
+  if (r.summary.contains("recognition")) write_recognition_outputs(d.path(), r.summary);
   d.commit();
 }
 
