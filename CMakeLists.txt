@@ -95,7 +95,10 @@ include(${CMAKE_BINARY_DIR}/kernels/kernels.cmake)
 # --- sw/: the ARM-side application (no SystemC) ---------------------------------------
 file(GLOB SW_SOURCES CONFIGURE_DEPENDS sw/*.cpp)
 add_library(cosim_sw STATIC ${SW_SOURCES})
-target_link_libraries(cosim_sw PUBLIC fmt::fmt Eigen3::Eigen)
+# LIBSVM's svm_predict for the recognition stage: Debian's libsvm-dev on the host (the
+# ARM builds compile the same version's svm.cpp from Debian's source, measure/CMakeLists.txt).
+find_library(LIBSVM svm REQUIRED)
+target_link_libraries(cosim_sw PUBLIC fmt::fmt Eigen3::Eigen ${LIBSVM})
 
 # --- models/: SystemC models of the bus blocks, PS and PL ------------------------------
 # with the kernels' generated registry and their golden models. No Verilated code: the
@@ -140,6 +143,9 @@ add_library(cosim_apps OBJECT ${APP_SOURCES})
 target_link_libraries(cosim_apps PRIVATE cosim_sim_objects)
 add_executable(cosim sim/main.cpp)
 target_link_libraries(cosim PRIVATE cosim_apps cosim_sim)
+# The recognition's training and leave-one-frame-out evaluation (host only).
+add_executable(cosim-recognition tools/recognition.cpp)
+target_link_libraries(cosim-recognition PRIVATE cosim_sim)
 
 # --- tests -----------------------------------------------------------------------------
 enable_testing()
