@@ -244,3 +244,29 @@
   args: [reproduce, --out, out, --paper, nosuch]
   exit: 2
   message: 'nosuch'
+
+# --- the recognition stage (issue 25) ---------------------------------------------------
+- name: recognition_model_not_libsvm
+  files:
+    experiments/r.yaml: {copy: configs/experiments/recognition.yaml}
+    recognition/kitti-1m.model: "P0: 7.07e+02 0 6.04e+02 0\nR0_rect: 1 0 0 0 1 0 0 0 1\n"
+    recognition/kitti-1m.range: {copy: configs/recognition/kitti-1m.range}
+  args: [run, experiments/r.yaml, --out, out]
+  exit: 2
+  message: "experiments/r\\.yaml:\\d+:\\d+: recognition\\.model: .*kitti-1m\\.model: not a LIBSVM model \\(its first line is not 'svm_type \\.\\.\\.'"
+- name: recognition_feature_count_not_the_models
+  files:
+    experiments/r.yaml: {copy: configs/experiments/recognition.yaml, replace: [['z_std, eig1, eig2, eig3]', 'z_std, eig1, eig2]']]}
+    recognition/kitti-1m.model: {copy: configs/recognition/kitti-1m.model}
+    recognition/kitti-1m.range: {copy: configs/recognition/kitti-1m.range}
+  args: [run, experiments/r.yaml, --out, out]
+  exit: 2
+  message: 'recognition\.model: .*kitti-1m\.model: its support vectors have 11 features, and the recognition computes 10'
+- name: recognition_unknown_class
+  files:
+    experiments/r.yaml: {copy: configs/experiments/recognition.yaml, replace: [['pedestrian, cyclist]', 'pedestrian, bicycle]']]}
+    recognition/kitti-1m.model: {copy: configs/recognition/kitti-1m.model}
+    recognition/kitti-1m.range: {copy: configs/recognition/kitti-1m.range}
+  args: [run, experiments/r.yaml, --out, out]
+  exit: 2
+  message: "experiments/r\\.yaml:\\d+:\\d+: recognition\\.classes: 'bicycle' is unknown \\(did you mean 'cyclist'\\?\\)"
