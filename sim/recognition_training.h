@@ -41,10 +41,10 @@ std::vector<std::string> frame_ids(const std::string& dir);
 LabelledFrame label_frame(const Experiment& e, const std::string& dir, const std::string& id);
 
 struct TrainingOptions {
-  // LIBSVM's svm-train defaults (C = 1, gamma = 1 / features), with each class weighted
-  // by the inverse of its share: assumed, not tuned.
+  // LIBSVM's svm-train defaults (C = 1, gamma = 1 / features, every class weighing 1):
+  // assumed, not tuned (15 frames leave too few boxes to tune on and still test).
   double c = 1, gamma = 0;  // 0: 1 / features
-  bool balanced = true;     // false: every class weighs 1 (svm-train's default)
+  bool balanced = false;    // true: each class weighted by the inverse of its share
   // Background boxes kept at most this many times the others (every k-th in frame
   // order), so that training stays minutes on two cores: assumed.
   double background_ratio = 4;

@@ -75,7 +75,7 @@ int sc_main(int argc, char** argv) {
     c->add_option("--c", o.c, "LIBSVM's C (default 1, svm-train's)");
     c->add_option("--gamma", o.gamma, "the RBF kernel's gamma (default 1 / features, svm-train's)");
     c->add_option("--background-ratio", o.background_ratio, "background boxes kept per other box, at most");
-    c->add_flag("--unweighted", [&](int64_t) { o.balanced = false; }, "every class weighs 1 (default: balanced)");
+    c->add_flag("--balanced", o.balanced, "weigh each class by the inverse of its share (default: all 1, svm-train's)");
   };
   CLI::App* tr = app.add_subcommand("train", "train on every frame; write the model and range files the config names");
   common(tr);
