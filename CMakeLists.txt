@@ -260,6 +260,7 @@ target_link_libraries(mix_fit PRIVATE cosim_sim Eigen3::Eigen)
 target_link_options(mix_fit PRIVATE -Wl,--as-needed)
 add_executable(sw_reference_run measure/sw_reference_run.cpp)
 target_link_libraries(sw_reference_run PRIVATE cosim_sw)
+target_compile_definitions(sw_reference_run PRIVATE COSIM_RECOGNITION_MODEL="${CMAKE_SOURCE_DIR}/configs/recognition/kitti-1m")
 # sw/ as ARM code (label arm): scripts/build.sh cross-builds it into build/cross-TARGET
 # (measure/CMakeLists.txt); its unit tests run under qemu-user, and its reference run must
 # print what the host build prints.

@@ -52,3 +52,4 @@ target_compile_definitions(sw_tests PRIVATE COSIM_SHARED_DATA="${top}/../shared/
 
 add_executable(sw_reference_run ${top}/measure/sw_reference_run.cpp)
 target_link_libraries(sw_reference_run PRIVATE sw)
+target_compile_definitions(sw_reference_run PRIVATE COSIM_RECOGNITION_MODEL="${top}/configs/recognition/kitti-1m")
