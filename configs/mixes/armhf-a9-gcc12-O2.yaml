@@ -10,22 +10,22 @@ origin:
   flags: "-O2 -std=c++17 -ffp-contract=off -static"
   emulator: "qemu-arm version 7.2.22 (Debian 1:7.2+dfsg-7+deb12u18+b3)"
   tool: "measure/mix_plugin.c (QEMU TCG plugin), measure/mix_probe.cpp, measure/mix_fit.cpp"
-  sources_xxh3: bf175a64edc410d7404776df5e8f8906
+  sources_xxh3: e8facf1837d0d7d1cbfc7103039fdcf3
 loops:
   box.box:
-    per_iteration: {branch: 0.294, load: 1.656, fadd: 2, fmul: 2, fcvt: 1.011, fmov: 1}
-    fit: {workloads: 12, max_error_pct: 2.64}
+    per_iteration: {branch: 0.295, load: 1.654, fadd: 2, fmul: 2, fcvt: 1.011, fmov: 1}
+    fit: {workloads: 12, max_error_pct: 2.63}
   box.call:
     per_iteration: {fadd: 2, fmul: 2, fdiv: 2, fcvt: 15.958, fmov: 9.115}
     calls: {"__free": 10.115, "__libc_malloc": 10.115, "__memcpy_neon": 10.115, "_int_free": 10.115, "_int_malloc": 3.115, "alloc_perturb": 2.593, "memmove": 11.636, "memset": 1, "operator delete": 20.231, "operator new": 10.115, "std::vector::_M_realloc_insert": 10.115, "sw::native_box_slicing": 1, "unlink_chunk.constprop.0": 2.658}
-    fit: {workloads: 12, max_error_pct: 2.64}
+    fit: {workloads: 12, max_error_pct: 2.63}
   box.hit:
-    per_iteration: {int_alu: 65.127, branch: 36.929, load: 30.095, store: 14.151, fmov: 0.001, other: 9.705}
+    per_iteration: {int_alu: 65.131, branch: 36.93, load: 30.095, store: 14.158, fmov: 0.001, other: 9.705}
     calls: {".isra.0]": 1.102}
-    fit: {workloads: 12, max_error_pct: 2.64}
+    fit: {workloads: 12, max_error_pct: 2.63}
   box.point:
     per_iteration: {int_alu: 13.006, int_mul: 2, branch: 2.003, load: 3.002, fadd: 2, fcmp: 8, other: 4}
-    fit: {workloads: 12, max_error_pct: 2.64}
+    fit: {workloads: 12, max_error_pct: 2.63}
   dma.poll:
     per_iteration: {int_alu: 16.007, branch: 16.007, load: 10, store: 2.007}
     calls: {"::ProbeRegisters::account": 1, "::ProbeRegisters::read32": 1}
@@ -107,49 +107,89 @@ loops:
     fit: {workloads: 5, max_error_pct: 26.53, uncharged_per_region: 630.918}
   esp32.copy_byte:
     per_iteration: {}
-    fit: {workloads: 7, max_error_pct: 66.21, uncharged_per_region: 0}
+    fit: {workloads: 7, max_error_pct: 66.34, uncharged_per_region: 0}
   esp32.digit:
     per_iteration: {fmul: 1.013, fcvt: 1.013, fmov: 3.003}
-    fit: {workloads: 7, max_error_pct: 66.21}
+    fit: {workloads: 7, max_error_pct: 66.34}
   esp32.scan_byte:
-    per_iteration: {int_alu: 9.806, branch: 2.943, load: 5.225, store: 3.256, simd: 0.002}
-    fit: {workloads: 7, max_error_pct: 66.21}
+    per_iteration: {int_alu: 9.807, branch: 2.944, load: 5.225, store: 3.257, simd: 0.002}
+    fit: {workloads: 7, max_error_pct: 66.34}
   esp32.value_done:
-    per_iteration: {int_alu: 18.919, int_mul: 0.041, branch: 13.364, load: 4.204, store: 2.813, fadd: 0.001, fmul: 1.886, fdiv: 1, fcmp: 0.004, fmov: 0.973, simd: 0.481, other: 2.22}
+    per_iteration: {int_alu: 18.942, int_mul: 0.041, branch: 13.369, load: 4.218, store: 2.856, fadd: 0.001, fmul: 1.886, fdiv: 1, fcmp: 0.004, fmov: 0.973, simd: 0.481, other: 2.22}
     calls: {"__memcpy_neon": 0.071, "operator delete": 0.06}
-    fit: {workloads: 7, max_error_pct: 66.21}
+    fit: {workloads: 7, max_error_pct: 66.34}
   fifo.word:
     per_iteration: {int_alu: 6.048, branch: 6.023, load: 4.026, store: 1.511, other: 0.003}
     calls: {"::ProbeRegisters::read32": 0.5, "::ProbeRegisters::write32": 0.5}
     fit: {workloads: 5, max_error_pct: 39.68, uncharged_per_region: 588.222}
+  rec.group.assign:
+    per_iteration: {int_alu: 12.143, int_mul: 1, branch: 3.07, load: 6.085, store: 6.065, other: 0.008}
+    fit: {workloads: 6, max_error_pct: 1.51}
+  rec.group.box:
+    per_iteration: {int_alu: 7.121, branch: 5.357, load: 9.142, store: 6.03, fmov: 0.021, other: 0.294}
+    fit: {workloads: 6, max_error_pct: 1.51}
+  rec.group.call:
+    per_iteration: {int_alu: 1766.165, int_mul: 6, branch: 750.902, load: 832.002, store: 324.561, fmov: 2.331, other: 111.242}
+    calls: {"__free": 14.331, "__libc_malloc": 14.331, "__memcpy_neon": 10.331, "_int_free": 14.331, "_int_malloc": 1.23, "memmove": 10.331, "memset": 1, "operator delete": 28.662, "operator new": 14.331, "std::vector::_M_default_append": 1, "std::vector::_M_realloc_insert": 12.331, "unlink_chunk.constprop.0": 1.008}
+    fit: {workloads: 6, max_error_pct: 1.51}
+  rec.group.slot:
+    per_iteration: {int_alu: 6.545, branch: 2.147, load: 3.014, store: 2.501, other: 0.003}
+    fit: {workloads: 6, max_error_pct: 1.51}
+  rec.stage.box:
+    per_iteration: {int_alu: 92.789, branch: 41.431, load: 27.376, store: 13.299, fadd_d: 1.481, fmul_d: 4.249, fdiv_d: 0.19, fcmp: 0.82, fcvt: 0.051, fmov: 0.297}
+    calls: {".isra.0]": 1, "unlink_chunk.constprop.0": 0.133}
+    fit: {workloads: 15, max_error_pct: 0.76, uncharged_per_region: -7932.089}
+  rec.stage.classified:
+    per_iteration: {int_alu: 533.192, int_mul: 3.899, branch: 201.508, load: 366.668, store: 188.693, fadd_d: 30.245, fmul_d: 65.499, fdiv_d: 16.399, fsqrt_d: 3, fcmp: 61.707, fcvt: 6.587, fmov: 54.373, other: 49.223}
+    calls: {".constprop.0]": 1, "Eigen::internal::direct_selfadjoint_eigenvalues::computeRoots": 1, "__atan2": 1, "__free": 6, "__ieee754_atan2": 1, "__libc_malloc": 6, "__sincos": 1, "_int_free": 6, "const": 1, "memset": 1, "operator delete": 4, "operator new": 2, "svm_predict": 1, "svm_predict_values": 1, "sw::box_features": 1, "sw::picked": 1}
+    fit: {workloads: 15, max_error_pct: 0.76}
+  rec.stage.coef:
+    per_iteration: {int_alu: 0.635, branch: 0.526, load: 1.832, fadd_d: 0.018, fmul_d: 1.01, fcmp: 0.035, other: 0.068}
+    fit: {workloads: 15, max_error_pct: 0.76}
+  rec.stage.feature:
+    per_iteration: {fadd_d: 4.241, fmul_d: 1.435, fdiv_d: 1.031, fcmp: 5.99}
+    fit: {workloads: 15, max_error_pct: 0.76}
+  rec.stage.pair:
+    per_iteration: {}
+    fit: {workloads: 15, max_error_pct: 0.76, folded: true}
+  rec.stage.point:
+    per_iteration: {int_alu: 6.816, branch: 3.107, load: 17.474, store: 11.72, fadd_d: 2.975, fmul_d: 5.901, fcmp: 12.013, fcvt: 2.998, fmov: 6.042, other: 6.012}
+    fit: {workloads: 15, max_error_pct: 0.76}
+  rec.stage.sv:
+    per_iteration: {int_alu: 34.536, branch: 14.721, load: 35.463, store: 4.856, fadd_d: 2.013, fmul_d: 10.984, fmov: 4.99}
+    calls: {"Kernel::k_function": 1, "__exp": 1}
+    fit: {workloads: 15, max_error_pct: 0.76}
+  rec.stage.sv_term:
+    per_iteration: {int_alu: 4.94, branch: 3.998, load: 4.007, store: 0.031, fadd_d: 0.997, fmul_d: 0.996, fmov: 0.001}
+    fit: {workloads: 15, max_error_pct: 0.76}
   seg.filter.keep:
-    per_iteration: {int_alu: 0.013, branch: 1.502, load: 1.662, store: 3.512}
+    per_iteration: {int_alu: 0.058, branch: 1.516, load: 1.669, store: 3.512}
     fit: {workloads: 12, max_error_pct: 0.17}
   seg.filter.point:
     per_iteration: {}
     fit: {workloads: 12, max_error_pct: 0.17, folded: true}
   seg.grid.call:
-    per_iteration: {int_alu: 266.109, int_mul: 2.23, branch: 118.002, load: 71.466, store: 41.188, fmov: 1.472}
+    per_iteration: {int_alu: 267.455, int_mul: 2.23, branch: 118.488, load: 71.709, store: 41.383, fmov: 1.472}
     calls: {".udivsi3_skip_div0_test": 4, "__free": 2.122, "__libc_malloc": 2.122, "__memcpy_neon": 1.662, "_int_free": 2.122, "memmove": 1.662, "memset": 0.23, "operator delete": 4.243, "operator new": 2.122, "std::vector::_M_realloc_insert": 1.892, "sw::native_segmentation": 0.23, "unlink_chunk.constprop.0": 0.287}
     fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.cell:
-    per_iteration: {int_alu: 37.405, int_mul: 1.001, branch: 13.337, load: 7.38, store: 2.218, fcvt: 1, fmov: 1.001, other: 11.391}
+    per_iteration: {int_alu: 37.411, int_mul: 1.001, branch: 13.339, load: 7.381, store: 2.218, fcvt: 1, fmov: 1.001, other: 11.391}
     calls: {".udivsi3_skip_div0_test": 1, "__aeabi_uidivmod": 1}
     fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.full:
-    per_iteration: {branch: 1.359, load: 4.582, store: 1.076, fadd: 1, fdiv: 1, fcmp: 2, fcvt: 1, fmov: 1.025}
+    per_iteration: {branch: 1.354, load: 4.58, store: 1.076, fadd: 1, fdiv: 1, fcmp: 2, fcvt: 1, fmov: 1.025}
     fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.hit:
-    per_iteration: {int_alu: 11.746, int_mul: 2, branch: 6.413, load: 12.626, store: 0.272, fadd: 3, fmul: 2, fdiv: 2, fcmp: 6, fcvt: 4, fmov: 5.006, other: 3.096}
+    per_iteration: {int_alu: 11.709, int_mul: 2, branch: 6.401, load: 12.62, store: 0.272, fadd: 3, fmul: 2, fdiv: 2, fcmp: 6, fcvt: 4, fmov: 5.006, other: 3.096}
     fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.point:
     per_iteration: {int_alu: 7.005, branch: 2.999, load: 0.998, fadd: 1, fmul: 1, fdiv: 1, fcmp: 2, fcvt: 1, fmov: 1, other: 2.003}
     fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.xhit:
-    per_iteration: {int_alu: 3.664, branch: 1.986, load: 2.999, fadd: 1, fmul: 1, fdiv: 1, fcmp: 2, fcvt: 2, fmov: 2, other: 1.841}
+    per_iteration: {int_alu: 3.666, branch: 1.986, load: 2.999, fadd: 1, fmul: 1, fdiv: 1, fcmp: 2, fcvt: 2, fmov: 2, other: 1.841}
     fit: {workloads: 12, max_error_pct: 0.17}
   slam.grid.call:
-    per_iteration: {int_alu: 702.737, int_mul: 4, branch: 295.565, load: 266.393, store: 163.007, fadd_d: 6, fmul_d: 1, fdiv_d: 2, fmov: 5, other: 54.341}
+    per_iteration: {int_alu: 700.737, int_mul: 4, branch: 295.565, load: 265.393, store: 163.007, fadd_d: 6, fmul_d: 1, fdiv_d: 2, fmov: 4, other: 54.341}
     calls: {"__free": 2, "__libc_malloc": 2, "__lround": 2, "_int_free": 2, "_int_malloc": 2, "alloc_perturb": 0.628, "malloc_consolidate": 0.375, "memset": 2, "operator delete": 4, "operator new": 2, "std::_Function_handler::_M_invoke": 1, "sw::Slam::occupancy_grid": 1, "unlink_chunk.constprop.0": 1.686}
     fit: {workloads: 16, max_error_pct: 0.4}
   slam.grid.cell:
@@ -164,14 +204,14 @@ loops:
     calls: {".isra.0]": 3, "Eigen::internal::transform_right_product_impl::run": 1}
     fit: {workloads: 8, max_error_pct: 24.23}
   slam.key.call:
-    per_iteration: {int_alu: 1231.622, int_mul: 0.5, branch: 417.796, load: 450.727, store: 397.953, fadd_d: 7.849, fmul_d: 16.396, fcmp: 4.763, fmov: 6.093, other: 8.764}
+    per_iteration: {int_alu: 1231.622, int_mul: 0.5, branch: 417.796, load: 448.727, store: 397.953, fadd_d: 7.849, fmul_d: 16.396, fcmp: 4.763, fmov: 6.093, other: 8.764}
     calls: {".isra.0]": 1, ".udivsi3_skip_div0_test": 0.25, "__aeabi_uidivmod": 0.25, "__free": 0.25, "__libc_memalign": 0.25, "__popcountsi2": 0.25, "__sincos": 1, "_int_free": 0.5, "_int_malloc": 0.25, "_int_memalign": 0.25, "_mid_memalign.constprop.0": 0.25, "alloc_perturb": 0.25, "operator delete": 0.5, "operator new": 0.25, "std::vector::_M_realloc_insert": 0.25, "sw::Slam::add_key_scan": 1, "sw::isometry": 1, "unlink_chunk.constprop.0": 0.25}
     fit: {workloads: 8, max_error_pct: 24.23}
   slam.key.point:
     per_iteration: {int_alu: 14.804, branch: 5.308, load: 5.269, store: 3.231, fcmp: 1.999, other: 0.002}
     fit: {workloads: 8, max_error_pct: 24.23}
   slam.local.call:
-    per_iteration: {int_alu: 3771.601, int_mul: 25.962, branch: 1563.565, load: 1376.942, store: 520.058, fadd_d: 11.708, fmul_d: 16.178, fmov: 7.768, other: 295.517}
+    per_iteration: {int_alu: 3767.601, int_mul: 25.962, branch: 1563.565, load: 1376.942, store: 519.058, fadd_d: 11.708, fmul_d: 16.178, fmov: 7.768, other: 295.517}
     calls: {".isra.0]": 1, ".udivsi3_skip_div0_test": 16.775, "__aeabi_uidivmod": 16.775, "__free": 9.313, "__libc_memalign": 9.313, "__popcountsi2": 9.313, "__sincos": 1, "_int_free": 18.626, "_int_malloc": 9.313, "_int_memalign": 9.313, "_mid_memalign.constprop.0": 9.313, "alloc_perturb": 1.339, "malloc_consolidate": 4.867, "operator delete": 18.626, "operator new": 9.313, "std::vector::_M_realloc_insert": 9.313, "sw::Slam::extract_local_map": 1, "sw::isometry": 1, "systrim.constprop.0": 0.125, "unlink_chunk.constprop.0": 16.216}
     fit: {workloads: 8, max_error_pct: 2.17}
   slam.local.keep:
@@ -185,15 +225,15 @@ loops:
     calls: {".isra.0]": 3, "Eigen::internal::transform_right_product_impl::run": 1}
     fit: {workloads: 8, max_error_pct: 2.17}
   slam.match.better:
-    per_iteration: {branch: 169.313, load: 117.969, fadd_d: 0.828, fdiv_d: 0.026, fcmp: 1.656, fcvt: 0.012, fmov: 5.144}
+    per_iteration: {branch: 169.313, load: 117.959, fadd_d: 0.828, fdiv_d: 0.026, fcmp: 1.656, fcvt: 0.012, fmov: 5.144}
     calls: {"__memcpy_neon": 0.468, "memmove": 0.411, "std::vector::operator=": 0.468}
     fit: {workloads: 24, max_error_pct: 0.18}
   slam.match.call:
-    per_iteration: {int_alu: 2247.858, branch: 689.54, load: 4388.116, store: 1894.157, fadd_d: 9.31, fmul_d: 753.243, fdiv_d: 0.93, fcmp: 18.62, fcvt: 3.127, fmov: 67.875}
+    per_iteration: {int_alu: 2247.858, branch: 689.54, load: 4387.997, store: 1894.157, fadd_d: 9.31, fmul_d: 753.243, fdiv_d: 0.93, fcmp: 18.62, fcvt: 3.127, fmov: 67.875}
     calls: {".isra.0]": 87.765, ".udivsi3_skip_div0_test": 1.599, "__aeabi_d2ulz": 1, "__aeabi_uidivmod": 1.599, "__free": 2, "__libc_malloc": 0.994, "__libc_memalign": 1, "__popcountsi2": 1, "_int_free": 3, "_int_malloc": 2.305, "_int_memalign": 1, "_mid_memalign.constprop.0": 1, "malloc_consolidate": 0.85, "operator delete": 4, "operator new": 1.994, "std::vector::reserve": 2, "sw::Slam::fast_match": 1, "unlink_chunk.constprop.0": 5.062}
     fit: {workloads: 24, max_error_pct: 0.18}
   slam.match.copy:
-    per_iteration: {int_alu: 0.775, int_mul: 0.007, branch: 0.536, load: 0.286, store: 0.379, fadd_d: 0.001, fcmp: 0.001, fmov: 0.006, other: 0.007}
+    per_iteration: {int_alu: 0.775, int_mul: 0.007, branch: 0.536, load: 0.285, store: 0.379, fadd_d: 0.001, fcmp: 0.001, fmov: 0.006, other: 0.007}
     fit: {workloads: 24, max_error_pct: 0.18}
   slam.match.inside:
     per_iteration: {int_alu: 3.351, int_mul: 1.031, branch: 1.793, load: 4.989, store: 0.994, fmul_d: 0.002, other: 0.031}
@@ -210,7 +250,7 @@ loops:
     per_iteration: {int_alu: 4.527, branch: 1.806, load: 1.957, fcmp: 2, fcvt: 1}
     fit: {workloads: 8, max_error_pct: 0.21}
   slam.scan.call:
-    per_iteration: {int_alu: 607.054, int_mul: 2.625, branch: 261.484, load: 187.328, store: 66.533, fcmp: 2, fmov: 1, other: 21.494}
+    per_iteration: {int_alu: 607.054, int_mul: 2.625, branch: 261.484, load: 186.328, store: 66.533, fcmp: 2, fmov: 1, other: 21.494}
     calls: {".udivsi3_skip_div0_test": 1.625, "__aeabi_uidivmod": 1.625, "__free": 1, "__libc_memalign": 1, "__popcountsi2": 1, "_int_free": 2, "_int_malloc": 1, "_int_memalign": 1, "_mid_memalign.constprop.0": 1, "operator delete": 2, "operator new": 1, "std::vector::reserve": 1, "sw::Slam::read_scan": 1, "unlink_chunk.constprop.0": 1.625}
     fit: {workloads: 8, max_error_pct: 0.21}
   slam.scan.point:

@@ -10,17 +10,17 @@ origin:
   flags: "-O2 -std=c++17 -ffp-contract=off -static"
   emulator: "qemu-x86_64 version 7.2.22 (Debian 1:7.2+dfsg-7+deb12u18+b3)"
   tool: "measure/mix_plugin.c (QEMU TCG plugin), measure/mix_probe.cpp, measure/mix_fit.cpp"
-  sources_xxh3: bf175a64edc410d7404776df5e8f8906
+  sources_xxh3: e8facf1837d0d7d1cbfc7103039fdcf3
 loops:
   box.box:
-    per_iteration: {branch: 3.784, load: 1.781, fadd: 2, fmul: 2, fcmp: 4.562, fcvt: 1.011, fmov: 0.66, other: 0.657}
+    per_iteration: {branch: 3.786, load: 1.773, fadd: 2, fmul: 2, fcmp: 4.562, fcvt: 1.011, fmov: 0.66, other: 0.657}
     fit: {workloads: 12, max_error_pct: 4.36}
   box.call:
     per_iteration: {fadd: 2, fmul: 2, fdiv: 2, fcvt: 15.958}
     calls: {".isra.0]": 3.781, "__free": 10.115, "__libc_malloc": 10.115, "__memcpy_avx_unaligned_erms": 11.636, "_int_free": 10.115, "_int_malloc": 2.387, "alloc_perturb": 1.986, "operator delete": 20.231, "operator new": 10.115, "std::vector::_M_realloc_insert": 10.115, "sw::native_box_slicing": 1, "systrim.constprop.0": 0.167, "unlink_chunk.constprop.0": 1.549}
     fit: {workloads: 12, max_error_pct: 4.36}
   box.hit:
-    per_iteration: {int_alu: 69.283, branch: 38.889, load: 35.888, store: 15.874, fcmp: 5.022, fmov: 3.811, simd: 2.761, other: 2.899}
+    per_iteration: {int_alu: 69.285, branch: 38.888, load: 35.896, store: 15.889, fcmp: 5.022, fmov: 3.811, simd: 2.761, other: 2.899}
     calls: {".isra.0]": 0.101}
     fit: {workloads: 12, max_error_pct: 4.36}
   box.point:
@@ -55,28 +55,28 @@ loops:
   edt.exact.call:
     per_iteration: {load: 120.653, other: 24.124}
     calls: {"__free": 4, "__libc_malloc": 4, "__memset_avx2_unaligned_erms": 4, "_int_free": 4, "_int_malloc": 2.97, "alloc_perturb": 2.048, "operator delete": 8, "operator new": 4, "sw::::empty_like": 1, "sw::edt_exact": 1}
-    fit: {workloads: 9, max_error_pct: 20.77}
+    fit: {workloads: 9, max_error_pct: 21.7}
   edt.exact.cell:
-    per_iteration: {int_alu: 41.766, int_mul: 8.64, int_div: 0.946, branch: 14.924, load: 14.937, store: 14.153, fadd: 1, fsqrt: 0.975, fcmp: 1.95, fcvt: 0.975, fmov: 0.822, other: 0.004}
-    fit: {workloads: 9, max_error_pct: 20.77}
+    per_iteration: {int_alu: 42.764, int_mul: 8.64, int_div: 0.946, branch: 14.924, load: 14.937, store: 14.153, fadd: 1, fsqrt: 0.975, fcmp: 1.95, fcvt: 0.975, fmov: 0.822, other: 0.004}
+    fit: {workloads: 9, max_error_pct: 21.7}
   edt.exact.column:
-    per_iteration: {int_alu: 0.695, branch: 1.731, simd: 0.026, other: 0.87}
-    fit: {workloads: 9, max_error_pct: 20.77}
+    per_iteration: {branch: 1.731, simd: 0.026, other: 0.87}
+    fit: {workloads: 9, max_error_pct: 21.7}
   edt.exact.none:
     per_iteration: {load: 0.6, fmov: 0.265, simd: 0.015}
-    fit: {workloads: 9, max_error_pct: 20.77}
+    fit: {workloads: 9, max_error_pct: 21.7}
   edt.exact.pop:
-    per_iteration: {int_alu: 4.71, int_mul: 3.265, branch: 2.481, load: 2.911, store: 2.21, fsqrt: 0.083, fcmp: 0.166, fcvt: 0.083, fmov: 0.53}
-    fit: {workloads: 9, max_error_pct: 20.77}
+    per_iteration: {int_alu: 4.985, int_mul: 3.265, branch: 2.481, load: 2.911, store: 2.21, fsqrt: 0.083, fcmp: 0.166, fcvt: 0.083, fmov: 0.53}
+    fit: {workloads: 9, max_error_pct: 21.7}
   edt.exact.push:
-    per_iteration: {int_alu: 3.443, int_div: 0.022, load: 0.055, store: 1.485, simd: 0.001, other: 0.002}
-    fit: {workloads: 9, max_error_pct: 20.77}
+    per_iteration: {int_alu: 3.319, int_div: 0.022, load: 0.055, store: 1.485, simd: 0.001, other: 0.002}
+    fit: {workloads: 9, max_error_pct: 21.7}
   edt.exact.reset:
     per_iteration: {fmov: 6.637, other: 0.025}
-    fit: {workloads: 9, max_error_pct: 20.77}
+    fit: {workloads: 9, max_error_pct: 21.7}
   edt.exact.row:
     per_iteration: {branch: 3.19, simd: 0.109, other: 0.857}
-    fit: {workloads: 9, max_error_pct: 20.77}
+    fit: {workloads: 9, max_error_pct: 21.7}
   edt.naive.call:
     per_iteration: {int_alu: 140.533, branch: 26.407, load: 91.711, store: 70.175, other: 5.869}
     calls: {"__free": 1, "__libc_malloc": 1, "__memset_avx2_unaligned_erms": 1, "_int_free": 1, "_int_malloc": 0.804, "alloc_perturb": 0.415, "operator delete": 2, "operator new": 1, "sw::::empty_like": 1, "sw::edt_naive": 1}
@@ -100,61 +100,100 @@ loops:
     per_iteration: {int_alu: 2, branch: 1, load: 1, store: 1}
     fit: {workloads: 5, max_error_pct: 0, uncharged_per_region: 25}
   edt_offload.unpack.cell:
-    per_iteration: {load: 4.185, store: 8.249}
-    fit: {workloads: 5, max_error_pct: 584.08, uncharged_per_region: -3639.67}
+    per_iteration: {load: 4.188, store: 8.252}
+    fit: {workloads: 5, max_error_pct: 587.54, uncharged_per_region: -3657.365}
   esp32.copy_byte:
     per_iteration: {fmov: 0.26}
-    fit: {workloads: 7, max_error_pct: 52.26, uncharged_per_region: 0}
+    fit: {workloads: 7, max_error_pct: 52, uncharged_per_region: 0}
   esp32.digit:
-    per_iteration: {load: 1.281, store: 3.571, fadd: 1.012, fmul: 1.013, fcvt: 1.013, fmov: 0.437}
-    fit: {workloads: 7, max_error_pct: 52.26}
+    per_iteration: {load: 1.222, store: 3.412, fadd: 1.012, fmul: 1.013, fcvt: 1.013, fmov: 0.437}
+    fit: {workloads: 7, max_error_pct: 52}
   esp32.scan_byte:
-    per_iteration: {int_alu: 9.811, branch: 2.934, load: 9.157, store: 4.908, fmov: 0.038, simd: 0.004}
-    fit: {workloads: 7, max_error_pct: 52.26}
+    per_iteration: {int_alu: 9.807, branch: 2.93, load: 9.215, store: 5.067, fmov: 0.038, simd: 0.006}
+    fit: {workloads: 7, max_error_pct: 52}
   esp32.value_done:
-    per_iteration: {int_alu: 15.445, int_mul: 0.014, int_div: 0.003, branch: 12.101, fmul: 1.886, fdiv: 1, simd: 0.133, other: 0.267}
+    per_iteration: {int_alu: 15.461, int_mul: 0.014, int_div: 0.003, branch: 12.146, fmul: 1.886, fdiv: 1, simd: 0.103, other: 0.258}
     calls: {"__memcpy_avx_unaligned_erms": 0.07, "operator delete": 0.06}
-    fit: {workloads: 7, max_error_pct: 52.26}
+    fit: {workloads: 7, max_error_pct: 52}
   fifo.word:
     per_iteration: {int_alu: 7.053, branch: 6.03, load: 5.526, store: 2.512, fmov: 0.004, simd: 0.001}
     calls: {"::ProbeRegisters::read32": 0.5, "::ProbeRegisters::write32": 0.5}
     fit: {workloads: 5, max_error_pct: 44.7, uncharged_per_region: 686.18}
+  rec.group.assign:
+    per_iteration: {int_alu: 15.066, branch: 3.029, load: 8.037, store: 6.356, fmov: 0.003, simd: 0.001, other: 0.001}
+    fit: {workloads: 6, max_error_pct: 2.5}
+  rec.group.box:
+    per_iteration: {int_alu: 7.913, branch: 4.842, load: 7.789, store: 2.07, fmov: 0.055, simd: 0.017, other: 0.104}
+    fit: {workloads: 6, max_error_pct: 2.5}
+  rec.group.call:
+    per_iteration: {int_alu: 1786.655, int_mul: 3, branch: 833.7, load: 819.781, store: 132.596, fmov: 12.851, simd: 4.634, other: 52.665}
+    calls: {"__free": 14.331, "__libc_malloc": 14.331, "__memcpy_avx_unaligned_erms": 10.331, "__memset_avx2_unaligned_erms": 1, "_int_free": 14.331, "_int_malloc": 2.027, "alloc_perturb": 0.667, "operator delete": 28.662, "operator new": 14.331, "std::vector::_M_default_append": 1, "std::vector::_M_realloc_insert": 12.331, "unlink_chunk.constprop.0": 1.373}
+    fit: {workloads: 6, max_error_pct: 2.5}
+  rec.group.slot:
+    per_iteration: {int_alu: 5.987, branch: 1.993, load: 2.009, store: 6.327, other: 0.001}
+    fit: {workloads: 6, max_error_pct: 2.5}
+  rec.stage.box:
+    per_iteration: {fadd_d: 1.251, fmul_d: 3.805, fdiv_d: 0.085, fcmp: 0.453, fcvt: 0.051, simd: 0.635}
+    fit: {workloads: 15, max_error_pct: 0.35, uncharged_per_region: 1806.562}
+  rec.stage.classified:
+    per_iteration: {int_alu: 568.242, int_mul: 1, branch: 281.978, load: 375.679, store: 255.245, fadd_d: 48.448, fmul_d: 57.473, fdiv_d: 12.254, fsqrt_d: 3, fcmp: 20.603, fcvt: 5.587, fmov: 96.09, simd: 13.472, other: 14.991}
+    calls: {".constprop.0]": 1, "Eigen::internal::direct_selfadjoint_eigenvalues::computeRoots": 1, "__atan2": 1, "__free": 6, "__ieee754_atan2_fma": 1, "__libc_malloc": 6, "__memset_avx2_unaligned_erms": 1, "__sincos_fma": 1, "_int_free": 6, "_int_malloc": 0.13, "const": 1, "operator delete": 4, "operator new": 2, "svm_predict": 1, "svm_predict_values": 1, "sw::box_features": 1, "sw::picked": 1, "unlink_chunk.constprop.0": 0.108}
+    fit: {workloads: 15, max_error_pct: 0.35}
+  rec.stage.coef:
+    per_iteration: {int_alu: 2.056, branch: 1.125, load: 2.227, store: 0.051, fadd_d: 1.018, fmul_d: 1.006, fcmp: 0.011, fmov: 0.014, other: 0.042}
+    fit: {workloads: 15, max_error_pct: 0.35}
+  rec.stage.feature:
+    per_iteration: {int_alu: 0.56, branch: 5.005, load: 7.034, store: 3.376, fadd_d: 4.179, fmul_d: 1.34, fdiv_d: 1.015, fcmp: 2.938, fmov: 0.883}
+    fit: {workloads: 15, max_error_pct: 0.35}
+  rec.stage.pair:
+    per_iteration: {}
+    fit: {workloads: 15, max_error_pct: 0.35, folded: true}
+  rec.stage.point:
+    per_iteration: {int_alu: 9.958, branch: 3.989, load: 17.178, store: 11.087, fadd_d: 14.986, fmul_d: 5.911, fcvt: 1.998, fmov: 15.064, simd: 0.019}
+    fit: {workloads: 15, max_error_pct: 0.35}
+  rec.stage.sv:
+    per_iteration: {int_alu: 25.924, branch: 15.816, load: 24.02, store: 4.075, fadd_d: 2.011, fmul_d: 10.994, fcmp: 2.034, fmov: 10.016}
+    calls: {"Kernel::k_function": 1, "__exp": 1, "__ieee754_exp_fma": 1}
+    fit: {workloads: 15, max_error_pct: 0.35}
+  rec.stage.sv_term:
+    per_iteration: {int_alu: 5.123, branch: 4.05, load: 4.038, store: 0.02, fadd_d: 1.997, fmul_d: 0.997, fmov: 0.002, simd: 0.001}
+    fit: {workloads: 15, max_error_pct: 0.35}
   seg.filter.keep:
-    per_iteration: {int_alu: 3.728, branch: 2.001, load: 2.148, store: 3.862}
-    fit: {workloads: 12, max_error_pct: 0.16}
+    per_iteration: {int_alu: 3.38, branch: 1.791, load: 2.14, store: 3.862}
+    fit: {workloads: 12, max_error_pct: 0.17}
   seg.filter.point:
     per_iteration: {}
-    fit: {workloads: 12, max_error_pct: 0.16, folded: true}
+    fit: {workloads: 12, max_error_pct: 0.17, folded: true}
   seg.grid.call:
-    per_iteration: {int_alu: 127.387, int_mul: 2.459, int_div: 4, branch: 58.671, load: 54.549, store: 77.903, fmov: 0.487, other: 9.043}
+    per_iteration: {int_alu: 129.389, int_mul: 2.459, int_div: 4, branch: 59.547, load: 54.744, store: 78.046, fmov: 0.487, other: 9.043}
     calls: {"__free": 2.122, "__libc_malloc": 2.122, "__memcpy_avx_unaligned_erms": 1.662, "__memset_avx2_unaligned_erms": 0.23, "_int_free": 2.122, "operator delete": 4.243, "operator new": 2.122, "std::vector::_M_realloc_insert": 1.892, "sw::native_segmentation": 0.23}
-    fit: {workloads: 12, max_error_pct: 0.16}
+    fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.cell:
-    per_iteration: {int_alu: 8.887, int_mul: 0.001, int_div: 1, branch: 3.446, load: 5.36, store: 0.177, fcvt: 1, fmov: 2.003, other: 1.014}
-    fit: {workloads: 12, max_error_pct: 0.16}
+    per_iteration: {int_alu: 8.859, int_mul: 0.001, int_div: 1, branch: 3.429, load: 5.359, store: 0.177, fcvt: 1, fmov: 2.003, other: 1.014}
+    fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.full:
-    per_iteration: {int_alu: 8.037, branch: 3.309, load: 5.348, store: 1.304, fadd: 1, fdiv: 1, fcmp: 1, fcvt: 1, fmov: 1.028, other: 0.012}
-    fit: {workloads: 12, max_error_pct: 0.16}
+    per_iteration: {int_alu: 8.983, branch: 3.284, load: 5.342, store: 1.302, fadd: 1, fdiv: 1, fcmp: 1, fcvt: 1, fmov: 1.028, other: 0.012}
+    fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.hit:
-    per_iteration: {int_alu: 13.555, int_mul: 1.001, branch: 7.118, load: 15.733, fadd: 4, fmul: 2, fdiv: 2, fcmp: 2, fcvt: 4, fmov: 6.024, simd: 0.002, other: 0.024}
-    fit: {workloads: 12, max_error_pct: 0.16}
+    per_iteration: {int_alu: 13.779, int_mul: 1.001, branch: 7.253, load: 15.738, fadd: 4, fmul: 2, fdiv: 2, fcmp: 2, fcvt: 4, fmov: 6.024, simd: 0.002, other: 0.024}
+    fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.point:
-    per_iteration: {int_alu: 3.993, branch: 3.996, load: 0.997, fadd: 1, fmul: 1, fdiv: 1, fcmp: 1, fcvt: 1}
-    fit: {workloads: 12, max_error_pct: 0.16}
+    per_iteration: {int_alu: 3.993, branch: 3.997, load: 0.997, fadd: 1, fmul: 1, fdiv: 1, fcmp: 1, fcvt: 1}
+    fit: {workloads: 12, max_error_pct: 0.17}
   seg.grid.xhit:
-    per_iteration: {int_alu: 2.004, branch: 3.01, load: 2.982, fadd: 1, fmul: 1, fdiv: 1, fcmp: 1, fcvt: 2, fmov: 0.999}
-    fit: {workloads: 12, max_error_pct: 0.16}
+    per_iteration: {int_alu: 1.993, branch: 3.003, load: 2.982, fadd: 1, fmul: 1, fdiv: 1, fcmp: 1, fcvt: 2, fmov: 0.999}
+    fit: {workloads: 12, max_error_pct: 0.17}
   slam.grid.call:
-    per_iteration: {int_alu: 572.644, int_mul: 3, branch: 280.148, load: 243.108, fadd_d: 4, fmul_d: 1, fdiv_d: 2, fmov: 29.882, simd: 6.685, other: 12.601}
-    calls: {"__free": 2, "__libc_malloc": 2, "__llround": 2, "__memset_avx2_unaligned_erms": 2, "_int_free": 1.938, "_int_malloc": 2, "alloc_perturb": 0.555, "operator delete": 4, "operator new": 2, "std::_Function_handler::_M_invoke": 1, "sw::Slam::occupancy_grid": 1, "systrim.constprop.0": 0.125, "unlink_chunk.constprop.0": 1.772}
-    fit: {workloads: 16, max_error_pct: 2.1}
+    per_iteration: {int_alu: 571.897, int_mul: 3, branch: 278.378, load: 240.423, fadd_d: 4, fmul_d: 1, fdiv_d: 2, fmov: 29.882, simd: 6.685, other: 12.601}
+    calls: {"__free": 2, "__libc_malloc": 2, "__llround": 2, "__memset_avx2_unaligned_erms": 2, "_int_free": 1.938, "_int_malloc": 2, "alloc_perturb": 0.555, "operator delete": 4, "operator new": 2, "std::_Function_handler::_M_invoke": 1, "sw::Slam::occupancy_grid": 1, "unlink_chunk.constprop.0": 1.772}
+    fit: {workloads: 16, max_error_pct: 2.13}
   slam.grid.cell:
     per_iteration: {int_alu: 9, int_mul: 1, branch: 1, store: 6.002, fmul: 1, fcvt: 1, fmov: 1}
-    fit: {workloads: 16, max_error_pct: 2.1}
+    fit: {workloads: 16, max_error_pct: 2.13}
   slam.grid.point:
     per_iteration: {int_alu: 50.011, int_mul: 3, branch: 12.006, load: 11.007, store: 3.036, fadd_d: 6, fdiv_d: 2, fmov: 8.002, simd: 0.001}
     calls: {"__llround": 2}
-    fit: {workloads: 16, max_error_pct: 2.1}
+    fit: {workloads: 16, max_error_pct: 2.13}
   slam.key.add:
     per_iteration: {int_alu: 2.84, branch: 1.922, load: 26.933, store: 12.976, fadd_d: 2.001, fmul_d: 3.003, fcmp: 0.001, fmov: 7.003, simd: 6.999}
     calls: {"Eigen::internal::dense_assignment_loop::run": 1, "Eigen::internal::transform_right_product_impl::run": 1}
@@ -167,17 +206,17 @@ loops:
     per_iteration: {int_alu: 13.67, branch: 5.234, load: 7.228, store: 3.206, fcmp: 1, simd: 0.001}
     fit: {workloads: 8, max_error_pct: 27.91}
   slam.local.call:
-    per_iteration: {int_alu: 802.022, branch: 290.683, load: 373.978, store: 216.518, fadd_d: 5.795, fmul_d: 16.178, simd: 8.98, other: 42.172}
+    per_iteration: {int_alu: 800.925, branch: 290.683, load: 373.978, store: 216.518, fadd_d: 5.795, fmul_d: 16.178, simd: 8.98, other: 42.172}
     calls: {".isra.0]": 1, "__free": 9.313, "__libc_malloc": 9.313, "__sincos_fma": 1, "_int_free": 9.313, "_int_malloc": 2.313, "alloc_perturb": 0.324, "operator delete": 18.626, "operator new": 9.313, "std::vector::_M_realloc_insert": 9.313, "sw::Slam::extract_local_map": 1, "sw::isometry": 1, "systrim.constprop.0": 0.125, "unlink_chunk.constprop.0": 3.338}
     fit: {workloads: 8, max_error_pct: 2.9}
   slam.local.keep:
-    per_iteration: {int_alu: 4.842, branch: 2.549, load: 4.043, store: 2.92, fcmp: 0.655, fmov: 1.109, simd: 0.002, other: 0.002}
+    per_iteration: {int_alu: 4.843, branch: 2.549, load: 4.043, store: 2.92, fcmp: 0.655, fmov: 1.109, simd: 0.002, other: 0.002}
     fit: {workloads: 8, max_error_pct: 2.9}
   slam.local.map:
     per_iteration: {int_alu: 2.898, branch: 4.506, load: 4.933, store: 0.304, fmul_d: 0.001, fcmp: 3.138, fmov: 0.853, simd: 0.002, other: 0.002}
     fit: {workloads: 8, max_error_pct: 2.9}
   slam.local.scan:
-    per_iteration: {int_alu: 19.221, branch: 7.841, load: 32.82, store: 19.099, fadd_d: 2, fmul_d: 2.999, fcmp: 0.503, fmov: 9.25, simd: 9.003, other: 0.005}
+    per_iteration: {int_alu: 19.222, branch: 7.841, load: 32.82, store: 19.099, fadd_d: 2, fmul_d: 2.999, fcmp: 0.503, fmov: 9.25, simd: 9.003, other: 0.005}
     calls: {"Eigen::internal::dense_assignment_loop::run": 1, "Eigen::internal::transform_right_product_impl::run": 1}
     fit: {workloads: 8, max_error_pct: 2.9}
   slam.match.better:
@@ -185,7 +224,7 @@ loops:
     calls: {"__memcpy_avx_unaligned_erms": 0.468, "alloc_perturb": 0.055, "std::vector::operator=": 0.468}
     fit: {workloads: 24, max_error_pct: 0.12}
   slam.match.call:
-    per_iteration: {int_alu: 3840.205, branch: 892.802, load: 3645.105, store: 2793.099, fadd_d: 9.31, fmul_d: 46.533, fdiv_d: 0.93, fcmp: 10.31, fcvt: 1.127, fmov: 76.334, simd: 469.482, other: 9.242}
+    per_iteration: {int_alu: 3839.29, branch: 892.802, load: 3645.105, store: 2793.099, fadd_d: 9.31, fmul_d: 46.533, fdiv_d: 0.93, fcmp: 10.31, fcvt: 1.127, fmov: 76.334, simd: 469.482, other: 9.242}
     calls: {".isra.0]": 87.765, "__free": 2, "__libc_malloc": 1.994, "_int_free": 2, "_int_malloc": 2.195, "operator delete": 4, "operator new": 1.994, "std::vector::reserve": 2, "sw::Slam::fast_match": 1, "unlink_chunk.constprop.0": 2.741}
     fit: {workloads: 24, max_error_pct: 0.12}
   slam.match.copy:
