@@ -639,7 +639,7 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
       }
       list.push_back({b.box, b.points, b.label});
     }
-    s["recognition"] = {{"model", fs::path(r.model_file).filename().string()},
+    s["recognition"] = {{"model_file", fs::path(r.model_file).filename().string()},
                         {"support_vectors", r.classifier->support_vectors()},
                         {"classes", r.classes},
                         {"features", r.feature_names},

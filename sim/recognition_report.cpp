@@ -17,7 +17,7 @@ std::string recognition_report(const json& s) {
   for (const auto& x : r["features"]) features += (features.empty() ? "" : ", ") + x.get<std::string>();
   md += fmt::format("Model `{}` ({} support vectors), features {}; boxes of {} points or more are classified: {} of "
                     "{} boxes.\n\n| class | boxes |\n|---|---:|\n",
-                    r["model"].get<std::string>(), r["support_vectors"].get<int>(), features,
+                    r["model_file"].get<std::string>(), r["support_vectors"].get<int>(), features,
                     r["min_points"].get<uint32_t>(), r["classified"].get<uint64_t>(), r["boxes"].get<uint64_t>());
   for (const auto& c : r["classes"]) md += fmt::format("| {} | {} |\n", c.get<std::string>(), r["per_class"][c.get<std::string>()].get<uint64_t>());
   md += fmt::format("\n| pipeline | segmentation + box slicing ms | recognition ms (A9) | total ms |\n|---|---:|---:|---:|\n"
