@@ -30,6 +30,7 @@ RecognitionConfig load_recognition(Section s, bool load_model) {
   r.feature_names = s.choices("features", all);
   for (const auto& f : r.feature_names)
     r.params.features.push_back(sw::Feature(std::find(all.begin(), all.end(), f) - all.begin()));
+  // 3 by default: fewer points span no covariance in three dimensions.
   r.params.min_points = static_cast<uint32_t>(s.integer("min_points", 1, 1000000, 3));
   if (load_model) {
     for (const char* key : {"model", "scale"})

@@ -34,4 +34,4 @@ recognition:
   scale: ../recognition/kitti-1m.range     # svm-scale's range file for its features
   classes: [background, car, pedestrian, cyclist]   # label i is class i
   features: [points, extent_x, extent_y, extent_z, z_min, z_max, z_mean, z_std, eig1, eig2, eig3]
-  min_points: 3               # smaller boxes are left unclassified
+  min_points: 3               # smaller boxes are left unclassified: fewer than 3 points span no 3-D covariance
