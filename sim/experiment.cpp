@@ -406,7 +406,7 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
   // pipeline gives, charged by the cost model on what it counted.
   const uint32_t box_slots = uint32_t(sw::boxes_along(e.seg.width, e.seg.box_w, e.seg.step)) *
                              uint32_t(sw::boxes_along(e.seg.height, e.seg.box_h, e.seg.step));
-  auto recognize = [&](const sw::PointCloud& in, const std::vector<sw::BoxAssignment>& a, sw::LoopCounts& ops) {
+  auto recognize_assigned = [&](const sw::PointCloud& in, const std::vector<sw::BoxAssignment>& a, sw::LoopCounts& ops) {
     const sw::BoxedPoints b = sw::gather_boxes(
         a.size(), box_slots, [&](size_t i) { return in[a[i].point]; }, [&](size_t i) { return a[i].box; }, ops);
     return sw::recognize(b, *e.recognition->classifier, e.recognition->params, &ops);
@@ -415,7 +415,7 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
   uint64_t sw_rec_ps = 0, hw_rec_ps = 0;
   if (e.recognition) {
     sw::LoopCounts ops;
-    sw_rec = recognize(bs_in, boxes, ops);
+    sw_rec = recognize_assigned(bs_in, boxes, ops);
     sw_rec_ps = cpu.picoseconds(ops);
   }
 
@@ -479,10 +479,9 @@ RunResult run_experiment(const Experiment& e, const RunOptions& o) {
               [&](size_t i) { return hw.boxes[i].box; }, ops);
           hw_rec = sw::recognize(b, *e.recognition->classifier, e.recognition->params, &ops);
         } else {
-          hw_rec = recognize(next, sw::slice_boxes(next, e.seg), ops);
+          hw_rec = recognize_assigned(next, sw::slice_boxes(next, e.seg), ops);
         }
-        uint64_t ps = cpu.picoseconds(ops);
-        in_software("rec.start", "rec.done", ps, hw_rec_ps);
+        in_software("rec.start", "rec.done", cpu.picoseconds(ops), hw_rec_ps);
       }
       hw.finished = true;
     } catch (const std::exception& ex) {
