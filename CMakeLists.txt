@@ -95,7 +95,10 @@ include(${CMAKE_BINARY_DIR}/kernels/kernels.cmake)
 # --- sw/: the ARM-side application (no SystemC) ---------------------------------------
 file(GLOB SW_SOURCES CONFIGURE_DEPENDS sw/*.cpp)
 add_library(cosim_sw STATIC ${SW_SOURCES})
-target_link_libraries(cosim_sw PUBLIC fmt::fmt Eigen3::Eigen)
+# LIBSVM's svm_predict for the recognition stage: Debian's libsvm-dev on the host (the
+# ARM builds compile the same version's svm.cpp from Debian's source, measure/CMakeLists.txt).
+find_library(LIBSVM svm REQUIRED)
+target_link_libraries(cosim_sw PUBLIC fmt::fmt Eigen3::Eigen ${LIBSVM})
 
 # --- models/: SystemC models of the bus blocks, PS and PL ------------------------------
 # with the kernels' generated registry and their golden models. No Verilated code: the
@@ -153,6 +156,9 @@ add_custom_target(cosim_revision ALL
 add_dependencies(cosim cosim_revision)
 target_compile_definitions(cosim PRIVATE COSIM_VERSION="${PROJECT_VERSION}"
                            COSIM_REVISION_FILE="${CMAKE_BINARY_DIR}/revision")
+# The recognition's training and leave-one-frame-out evaluation (host only).
+add_executable(cosim-recognition tools/recognition.cpp)
+target_link_libraries(cosim-recognition PRIVATE cosim_sim)
 
 # --- tests -----------------------------------------------------------------------------
 enable_testing()
@@ -267,6 +273,7 @@ target_link_libraries(mix_fit PRIVATE cosim_sim Eigen3::Eigen)
 target_link_options(mix_fit PRIVATE -Wl,--as-needed)
 add_executable(sw_reference_run measure/sw_reference_run.cpp)
 target_link_libraries(sw_reference_run PRIVATE cosim_sw)
+target_compile_definitions(sw_reference_run PRIVATE COSIM_RECOGNITION_MODEL="${CMAKE_SOURCE_DIR}/configs/recognition/kitti-1m")
 # sw/ as ARM code (label arm): scripts/build.sh cross-builds it into build/cross-TARGET
 # (measure/CMakeLists.txt); its unit tests run under qemu-user, and its reference run must
 # print what the host build prints.

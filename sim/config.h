@@ -122,6 +122,10 @@ class Section {
   Param param(const std::string& key, double lo, double hi, const char* meaning = nullptr);
   // A parameter counting whole things (bits, words, bytes): 32.5 is refused, not taken as 32.
   Param integer_param(const std::string& key, int64_t lo, int64_t hi, const char* meaning = nullptr);
+  // A list of distinct names, each one of `allowed` (an unknown one is refused at its
+  // entry, with the closest allowed name).
+  std::vector<std::string> choices(const std::string& key, const std::vector<std::string>& allowed,
+                                   const char* meaning = nullptr);
   Section section(const std::string& key, const char* meaning = nullptr);
   // The keys of this mapping are names the file chooses (variants, figures, loops): the
   // reference shows them as <placeholder>, and what is read under them below it.

@@ -3,6 +3,7 @@
 #pragma once
 #include "sim/application.h"
 #include "sim/files.h"
+#include "sim/recognition_report.h"
 
 namespace sim {
 
@@ -33,6 +34,7 @@ class SegmentationApp final : public Application {
   void write_result(const std::string& dir, const RunResult& r) const override {
     Application::write_result(dir, r);
     write_file_atomic(std::filesystem::path(dir) / "report.md", segmentation_report(e_, r.summary));
+    if (r.summary.contains("recognition")) write_recognition_outputs(dir, r.summary);
   }
   nlohmann::json check_metrics(const RunOptions& o) const override {
     const nlohmann::json s = run_isolated({e_}, o)[0].summary;

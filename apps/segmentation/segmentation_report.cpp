@@ -1,10 +1,12 @@
 // The segmentation run's report.md: its figures, where each accelerated stage's time went,
-// the kernels' cycles and whether the outputs equal the software's.
+// the kernels' cycles and whether the outputs equal the software's (and, with a
+// recognition, the classes found and the stage's time).
 #include <filesystem>
 
 #include <fmt/format.h>
 
 #include "apps/segmentation/segmentation_app.h"
+#include "sim/recognition_report.h"
 
 namespace sim {
 namespace fs = std::filesystem;
@@ -41,6 +43,7 @@ std::string segmentation_report(const Experiment& e, const json& s) {
   r += fmt::format("\nOutputs equal the software's: kept points {}, boxes {}.\n",
                    s["checks"]["kept_points_match_software"].get<bool>() ? "yes" : "NO",
                    s["checks"]["boxes_match_software"].get<bool>() ? "yes" : "NO");
+  if (s.contains("recognition")) r += recognition_report(s);
   r += "\n## Calibrated parameters\n\n";
   if (s["calibrated_parameters"].empty()) r += "None.\n";
   for (const auto& c : s["calibrated_parameters"])
