@@ -96,8 +96,7 @@ int sc_main(int argc, char** argv) {
                      "--set mapping.box_slicing=sw"));
   auto* rep = app.add_subcommand("reproduce", "run a reproduction: its runs, its figures beside the published ones");
   rep->add_option("folder", reproduction,
-                  "a folder with a reproduction.yaml, or a shipped one's name: cabanes2019 (ZedBoard segmentation), "
-                  "nus2024 (SLAM on the KV260)")
+                  "a folder with a reproduction.yaml, or a shipped one's name: " + sim::shipped_reproductions())
       ->required();
   rep->add_option("--out", out, "output directory (figures.json, REPRODUCTION.md, a folder per run)")->required();
   rep->add_option("-j,--jobs", sim::reproduce_options().jobs,

@@ -120,6 +120,25 @@ RegisterReproductionSection::RegisterReproductionSection(ReproductionSectionKind
 
 const std::vector<ReproductionSectionKind>& registered_reproduction_sections() { return section_kinds(); }
 
+std::string shipped_reproductions() {
+  std::vector<std::string> names;
+  const fs::path examples = fs::path(COSIM_SOURCE_DIR) / "examples";
+  std::error_code ec;
+  for (const auto& d : fs::directory_iterator(examples, ec))
+    if (fs::exists(d.path() / "reproduction.yaml")) names.push_back(d.path().filename().string());
+  std::sort(names.begin(), names.end());
+  std::string out;
+  for (const auto& n : names) {
+    std::string title;
+    try {
+      title = YAML::LoadFile((examples / n / "reproduction.yaml").string())["title"].as<std::string>("");
+    } catch (const std::exception&) {  // a broken file is said when it is run, not in --help
+    }
+    out += (out.empty() ? "" : ", ") + n + (title.empty() ? "" : " (" + title + ")");
+  }
+  return out.empty() ? "(none in examples/)" : out;
+}
+
 std::string reproduction_dir(const std::string& name_or_dir) {
   if (fs::exists(fs::path(name_or_dir) / "reproduction.yaml")) return name_or_dir;
   const fs::path shipped = fs::path(COSIM_SOURCE_DIR) / "examples" / name_or_dir;

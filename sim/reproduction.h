@@ -121,5 +121,7 @@ class Reproduction {
 
 // The folder of a shipped reproduction by name (examples/NAME), or DIR itself.
 std::string reproduction_dir(const std::string& name_or_dir);
+// The shipped reproductions' names, each with its title: "NAME (TITLE), ...".
+std::string shipped_reproductions();
 
 }  // namespace sim

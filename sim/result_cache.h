@@ -1,5 +1,5 @@
-// The reproductions' slow parts whose inputs rarely change (cabanes2019's model-selection
-// table, nus2024's full-size RTL check) keep their answers in a cache, as sweeps keep
+// A reproduction's slow parts whose inputs rarely change (a table over the readings a
+// document leaves open, a full-size RTL check) keep their answers in a cache, as sweeps keep
 // their points: keyed by the content hash of everything they depend on, so that an entry
 // is used only when none of it changed. That is the cosim executable (the models, the
 // application code and the Verilated kernels, so their RTL, are compiled into it), every
