@@ -213,6 +213,9 @@ set_tests_properties(Slurm.ClusterStops PROPERTIES FIXTURES_CLEANUP slurm_cluste
 gtest_discover_tests(cosim_slurm_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS slurm FIXTURES_REQUIRED slurm_cluster RESOURCE_LOCK slurm_cluster)
 
+# docs/bad-inputs.md is generated from the bad-input catalogue: stale, it fails.
+add_test(NAME Docs.BadInputsTableIsCurrent COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/bad-inputs-table.py --check)
+
 # scripts/build.sh's configure step (scripts/cmake-configure.sh) on a tiny project: a
 # copied checkout's build directory is configured for the copy, a CMake failure fails.
 add_test(NAME Scripts.Configure COMMAND bash ${CMAKE_SOURCE_DIR}/tests/scripts/configure_test.sh)

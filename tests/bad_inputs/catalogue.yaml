@@ -7,7 +7,8 @@
 #             ({raw: true} in a mapping turns \xNN in its text into that byte)
 #   dirs:     [PATH, ...]          symlinks: {LINK: TARGET}
 #   args:     cosim's arguments, run in the scratch directory
-# Add a row for every refusal you add.
+# Add a row for every refusal you add, and regenerate docs/bad-inputs.md
+# (scripts/bad-inputs-table.py; Docs.BadInputsTableIsCurrent fails on a stale page).
 
 # --- config files -----------------------------------------------------------------------
 - name: platform_is_a_directory
