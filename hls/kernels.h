@@ -1,4 +1,5 @@
-// The three accelerator kernels of Cabanes et al. (2019) as HLS-style C++: fixed-size
+// The three segmentation kernels (occupancy grid, point filter, box slicer; their document
+// is cited in configs/published/) as HLS-style C++: fixed-size
 // arrays, AXI4-Stream in and out, configuration streamed first. These are the golden
 // models: rtl/ must produce the same output beats for the same input beats, in the
 // number of cycles each kernel accumulates from hls/schedule.h.

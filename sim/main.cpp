@@ -71,7 +71,7 @@ int sc_main(int argc, char** argv) {
   // Each option shows its default, taken from the variable it fills.
   app.option_defaults()->always_capture_default();
   app.set_version_flag("--version", version_text(), "print the version and the git revision it was built from");
-  app.footer(footer("cosim run examples/cabanes2019/cabanes2019.yaml --out out/run1\n\n"
+  app.footer(footer("cosim run examples/stream_loop/kv260.yaml --out out/run1\n\n"
                     "cosim SUBCOMMAND --help shows a subcommand's options and their defaults."));
   std::string config, out, trace, reproduction;
   std::vector<std::string> sets;
@@ -92,8 +92,8 @@ int sc_main(int argc, char** argv) {
   run->add_option("--max-grid-cells", max_grid_cells,
                   "a SLAM run is refused when its grids could exceed this many cells")
       ->check(CLI::PositiveNumber);
-  run->footer(footer("cosim run examples/cabanes2019/cabanes2019.yaml --out out/run2 --set workload.points=20000 "
-                     "--set mapping.box_slicing=sw"));
+  run->footer(footer("cosim run examples/stream_loop/kv260.yaml --out out/run2 --set attach.integration=axis_fifo "
+                     "--set loop.overlap=true"));
   auto* rep = app.add_subcommand("reproduce", "run a reproduction: its runs, its figures beside the published ones");
   rep->add_option("folder", reproduction,
                   "a folder with a reproduction.yaml, or a shipped one's name: " + sim::shipped_reproductions())
@@ -106,7 +106,7 @@ int sc_main(int argc, char** argv) {
   rep->add_flag("--recompute", sim::reproduce_options().recompute,
                 "compute the cached parts again (the model-selection table, the full-size RTL check) and store them; "
                 "the cache is $COSIM_CACHE_DIR, else $XDG_CACHE_HOME/cosim, else ~/.cache/cosim");
-  rep->footer(footer("cosim reproduce nus2024 --out out/nus2024"));
+  rep->footer(footer("cosim reproduce path/to/my-board --out out/my-board   (a folder with a reproduction.yaml)"));
   sim::LidarServerOptions lidar;
   auto* srv = app.add_subcommand("lidar-server", "serve LIDAR scans over HTTP, as the NUS document's simulator does");
   srv->add_option("--port", lidar.port, "TCP port (0 picks a free one)")->check(CLI::Range(0, 65535));
@@ -196,7 +196,7 @@ int sc_main(int argc, char** argv) {
   cal->add_option("folder", calibrate_folders,
                   "reproduction folders inside this repository (default: every examples/*/ with a reproduction.yaml)");
   cal->add_flag("--check", calibrate_check, "only say which figures are off their fit (exit 1 if any)");
-  cal->footer(footer("cosim calibrate --check examples/nus2024"));
+  cal->footer(footer("cosim calibrate --check examples/my-board"));
   std::string score_trajectory, score_relations;
   auto* scr = app.add_subcommand("score", "score a trajectory (TUM, a run's trajectory.tum) against reference relations "
                                           "(Kuemmerle et al. 2009: t1 t2 x y z roll pitch yaw a line)");
