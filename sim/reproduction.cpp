@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include <fmt/format.h>
 
@@ -100,12 +99,6 @@ namespace {
 std::vector<ReproductionSectionKind>& section_kinds() {
   static std::vector<ReproductionSectionKind> kinds;
   return kinds;
-}
-
-void write_text(const fs::path& p, const std::string& s) {
-  std::ofstream f(p);
-  f << s;
-  if (!f) throw std::runtime_error("cannot write " + p.string());
 }
 
 std::string resolve(const std::string& base_dir, const std::string& path) {
@@ -372,8 +365,8 @@ void Reproduction::write(const std::string& out, const RunOptions& o) {
   std::string md = "# " + title_ + "\n\n";
   if (!intro_.empty()) md += intro_ + (intro_.back() == '\n' ? "\n" : "\n\n");
   for (const auto& section : sections_) md += section(*this);
-  write_text(d.path() / "figures.json", figures.dump(2) + "\n");
-  write_text(d.path() / "REPRODUCTION.md", md);
+  write_file_atomic(d.path() / "figures.json", figures.dump(2) + "\n");
+  write_file_atomic(d.path() / "REPRODUCTION.md", md);
   for (const auto& run : runs_) run.app->write_result((d.path() / run.name).string(), run.result);
   d.commit();
 }
